@@ -1,0 +1,23 @@
+# Table of contents. sphinx-proof numbers theorems and lemmas in this order, so
+# the chapters' order gives Theorem 1–11 and Lemma 1–3 as in the notes; the
+# table is not numbered, so the counters run through the whole book.
+format: jb-book
+root: book/index
+parts:
+  - caption: 开始
+    chapters:
+      - file: book/00-quatrot
+  - caption: 复数与二维旋转
+    chapters:
+      - file: book/01-complex
+      - file: book/02-2d-rotation
+  - caption: 三维旋转与四元数
+    chapters:
+      - file: book/03-3d-rotation
+      - file: book/04-quaternions
+      - file: book/05-inverse-conjugate
+      - file: book/06-quaternion-rotation
+      - file: book/07-rotation-matrix
+  - caption: 附录
+    chapters:
+      - file: book/errata

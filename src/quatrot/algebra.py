@@ -1,0 +1,199 @@
+"""Quaternion algebra: product, conjugate, norm, inverse, pure quaternions, L(q) and R(q).
+
+A quaternion is a float64 array of shape ``(..., 4)`` holding ``[a, b, c, d]``,
+that is ``a + b i + c j + d k`` = ``[s, v]`` with the scalar first, and Hamilton's
+rules ``i² = j² = k² = ijk = −1``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_quaternion, as_vector, require_nonzero
+
+__all__ = [
+    "conjugate",
+    "inverse",
+    "left_matrix",
+    "multiply",
+    "norm",
+    "pure",
+    "right_matrix",
+]
+
+# Squared norms outside [_TINY, _HUGE] lose precision or overflow when formed
+# directly; such quaternions are rescaled by their largest component first.
+_TINY = np.finfo(np.float64).tiny * 2.0**60
+_HUGE = np.finfo(np.float64).max * 2.0**-60
+
+
+def _sq_norm(q: np.ndarray) -> np.ndarray:
+    return np.einsum("...i,...i->...", q, q)
+
+
+def scaled(q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | float]:
+    """Return ``(q', ‖q'‖², m)`` with ``q = m q'`` and ``m > 0`` (``m = 1`` where safe).
+
+    ``q'`` represents the same rotation as ``q``, and its squared norm neither
+    overflows nor underflows: quaternions whose squared norm would are divided
+    by their largest component. Rows that are exactly zero stay zero.
+    """
+    sq = _sq_norm(q)
+    bad = ~((sq >= _TINY) & (sq <= _HUGE))
+    if not bad.any():
+        return q, sq, 1.0
+    m = np.max(np.abs(q), axis=-1)
+    m = np.where(bad & (m > 0), m, 1.0)
+    q = q / m[..., None]
+    return q, _sq_norm(q), m
+
+
+def multiply(p, q) -> np.ndarray:
+    """Graßmann product ``p q`` of two quaternions (Theorem 7).
+
+    For ``p = [s, v]`` and ``q = [t, u]``,
+    ``p q = [s t − v·u, s u + t v + v × u]``.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Quaternions ``[a, b, c, d]``; the leading axes broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        The product. It is not commutative: ``multiply(p, q)`` and
+        ``multiply(q, p)`` differ unless the vector parts are parallel.
+
+    Examples
+    --------
+    >>> i, j = [0, 1, 0, 0], [0, 0, 1, 0]
+    >>> multiply(i, j)          # ij = k
+    array([0., 0., 0., 1.])
+    >>> multiply(j, i)          # ji = -k
+    array([ 0.,  0.,  0., -1.])
+    """
+    p = as_quaternion(p, "p")
+    q = as_quaternion(q, "q")
+    a, b, c, d = np.moveaxis(p, -1, 0)
+    e, f, g, h = np.moveaxis(q, -1, 0)
+    shape = np.broadcast_shapes(p.shape, q.shape)
+    out = np.empty(shape, dtype=np.float64)
+    out[..., 0] = a * e - b * f - c * g - d * h
+    out[..., 1] = a * f + b * e + c * h - d * g
+    out[..., 2] = a * g + c * e + d * f - b * h
+    out[..., 3] = a * h + d * e + b * g - c * f
+    return out
+
+
+def conjugate(q) -> np.ndarray:
+    """Conjugate ``q* = [s, −v]`` of ``q = [s, v]``.
+
+    Examples
+    --------
+    >>> conjugate([1, 2, 3, 4])
+    array([ 1., -2., -3., -4.])
+    """
+    q = as_quaternion(q)
+    out = -q
+    out[..., 0] = q[..., 0]
+    return out
+
+
+def norm(q) -> np.ndarray:
+    """Norm ``‖q‖ = √(a² + b² + c² + d²) = √(q q*)``.
+
+    Computed without overflow or underflow for any finite input.
+
+    Examples
+    --------
+    >>> norm([1, 2, 2, 4])
+    np.float64(5.0)
+    """
+    q = as_quaternion(q)
+    _, sq, m = scaled(q)
+    return m * np.sqrt(sq)
+
+
+def inverse(q) -> np.ndarray:
+    """Inverse ``q⁻¹ = q* / ‖q‖²``, so that ``q q⁻¹ = q⁻¹ q = 1``.
+
+    Raises
+    ------
+    ValueError
+        If any quaternion is zero: it has no inverse.
+
+    Examples
+    --------
+    >>> inverse([0, 0, 2, 0])
+    array([ 0. , -0. , -0.5, -0. ])
+    """
+    q = as_quaternion(q)
+    qs, sq, m = scaled(q)
+    require_nonzero(sq, "q")
+    # q = m q' gives q⁻¹ = q'* / (m ‖q'‖²).
+    return conjugate(qs) / (m * sq)[..., None]
+
+
+def pure(v) -> np.ndarray:
+    """Pure quaternion ``[0, v]`` of a 3D vector ``v``.
+
+    Examples
+    --------
+    >>> pure([1, 2, 3])
+    array([0., 1., 2., 3.])
+    """
+    v = as_vector(v)
+    out = np.zeros(v.shape[:-1] + (4,), dtype=np.float64)
+    out[..., 1:] = v
+    return out
+
+
+def left_matrix(q) -> np.ndarray:
+    """Matrix ``L(q)`` of left multiplication: ``multiply(q, p) == left_matrix(q) @ p``.
+
+    ::
+
+        L(q) = [[a, -b, -c, -d],
+                [b,  a, -d,  c],
+                [c,  d,  a, -b],
+                [d, -c,  b,  a]]
+
+    Examples
+    --------
+    >>> left_matrix([1, 2, 3, 4])
+    array([[ 1., -2., -3., -4.],
+           [ 2.,  1., -4.,  3.],
+           [ 3.,  4.,  1., -2.],
+           [ 4., -3.,  2.,  1.]])
+    """
+    q = as_quaternion(q)
+    a, b, c, d = np.moveaxis(q, -1, 0)
+    rows = [[a, -b, -c, -d], [b, a, -d, c], [c, d, a, -b], [d, -c, b, a]]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+
+def right_matrix(q) -> np.ndarray:
+    """Matrix ``R(q)`` of right multiplication: ``multiply(p, q) == right_matrix(q) @ p``.
+
+    ::
+
+        R(q) = [[a, -b, -c, -d],
+                [b,  a,  d, -c],
+                [c, -d,  a,  b],
+                [d,  c, -b,  a]]
+
+    ``R(q*)`` is ``R(q)ᵀ``, and ``L(q)`` and ``R(p)`` commute (associativity).
+
+    Examples
+    --------
+    >>> right_matrix([1, 2, 3, 4])
+    array([[ 1., -2., -3., -4.],
+           [ 2.,  1.,  4., -3.],
+           [ 3., -4.,  1.,  2.],
+           [ 4.,  3., -2.,  1.]])
+    """
+    q = as_quaternion(q)
+    a, b, c, d = np.moveaxis(q, -1, 0)
+    rows = [[a, -b, -c, -d], [b, a, d, -c], [c, -d, a, b], [d, c, -b, a]]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)

@@ -1,0 +1,132 @@
+"""Axis–angle rotations: to and from quaternions, and Rodrigues' formula.
+
+An axis is a non-zero 3D vector ``u`` (normalised here to ``û = u/‖u‖``); an
+angle ``θ`` is in radians, positive for a counter-clockwise turn when ``û``
+points at the viewer (right-hand rule).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_quaternion, as_scalar, as_vector, require_nonzero
+from .algebra import scaled
+
+__all__ = ["from_axis_angle", "rodrigues", "to_axis_angle"]
+
+
+def _unit_axis(axis) -> np.ndarray:
+    u = as_vector(axis, "axis")
+    # The largest component is divided out first, so that neither tiny nor huge
+    # axes lose precision when squared.
+    m = np.max(np.abs(u), axis=-1, keepdims=True)
+    require_nonzero(m[..., 0], "axis", "vector")
+    u = u / m
+    return u / np.sqrt(np.einsum("...i,...i->...", u, u))[..., None]
+
+
+def from_axis_angle(axis, angle) -> np.ndarray:
+    """Unit quaternion ``[cos(θ/2), sin(θ/2) û]`` of a rotation by ``θ`` about ``û`` (Theorem 10).
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Non-zero rotation axes; they need not be unit vectors.
+    angle : array_like, shape (...)
+        Angles in radians; broadcast against the leading axes of ``axis``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If an axis is zero, or a shape or value is invalid.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> q = from_axis_angle([2, 0, 0], np.pi / 2)   # the notes' example
+    >>> np.allclose(q, [np.sqrt(0.5), np.sqrt(0.5), 0, 0])
+    True
+    """
+    u = _unit_axis(axis)
+    half = 0.5 * as_scalar(angle, "angle")
+    shape = np.broadcast_shapes(u.shape[:-1], half.shape) + (4,)
+    out = np.empty(shape, dtype=np.float64)
+    out[..., 0] = np.cos(half)
+    out[..., 1:] = np.sin(half)[..., None] * u
+    return out
+
+
+def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
+    """Axis and angle of the rotation of a non-zero quaternion.
+
+    ``q`` and ``−q`` give the same rotation; the one with ``a ≥ 0`` is used, so
+    the angle ``θ = 2 atan2(‖v‖, a)`` lies in ``[0, π]``. ``atan2`` keeps full
+    precision for small angles, where ``2 acos(a)`` loses half the digits.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions, of any norm.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes; ``[1, 0, 0]`` for the identity, whose axis is arbitrary.
+    angle : ndarray, shape (...)
+        Angles in ``[0, π]`` radians.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> axis, angle = to_axis_angle([np.cos(0.3), 0, np.sin(0.3), 0])
+    >>> axis, round(float(angle), 12)
+    (array([0., 1., 0.]), 0.6)
+    >>> to_axis_angle([1, 0, 0, 0])
+    (array([1., 0., 0.]), np.float64(0.0))
+    """
+    q = as_quaternion(q)
+    q, sq, _ = scaled(q)
+    require_nonzero(sq, "q")
+    sign = np.where(q[..., :1] < 0, -1.0, 1.0)
+    a = sign[..., 0] * q[..., 0]
+    v = sign * q[..., 1:]
+    s = np.sqrt(np.einsum("...i,...i->...", v, v))
+    angle = 2.0 * np.arctan2(s, a)
+    identity = s == 0
+    axis = np.where(identity[..., None], [1.0, 0.0, 0.0], v / np.where(identity, 1.0, s)[..., None])
+    return axis, angle
+
+
+def rodrigues(v, axis, angle) -> np.ndarray:
+    """Rotate ``v`` by ``θ`` about ``û`` with Rodrigues' formula (Theorem 6).
+
+    ``v' = cos θ v + (1 − cos θ)(û·v) û + sin θ (û × v)``
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+    axis : array_like, shape (..., 3)
+        Non-zero axes, normalised here.
+    angle : array_like, shape (...)
+        Radians. The leading axes of all three broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(rodrigues([0, 1, 0], [1, 0, 0], np.pi / 2), 12) + 0.0
+    array([0., 0., 1.])
+    """
+    v = as_vector(v)
+    u = _unit_axis(axis)
+    theta = as_scalar(angle, "angle")[..., None]
+    cos, sin = np.cos(theta), np.sin(theta)
+    u_dot_v = np.einsum("...i,...i->...", u, v)[..., None]
+    return cos * v + (1.0 - cos) * u_dot_v * u + sin * np.cross(u, v)

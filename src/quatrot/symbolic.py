@@ -1,0 +1,179 @@
+"""Sympy helpers shared by the book's derivations.
+
+Quaternions are 4×1 sympy matrices ``[a, b, c, d]`` and vectors 3×1 sympy
+matrices, the same order as the numeric module. The product here is computed
+by sympy's own :class:`sympy.algebras.quaternion.Quaternion`, independently of
+the formulas that the chapters derive, so a chapter can check its derivation
+against it. What a chapter proves is derived in the chapter; these are only
+the tools.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from quatrot import symbolic as qs
+>>> i, j, k = qs.quaternion(0, 1, 0, 0), qs.quaternion(0, 0, 1, 0), qs.quaternion(0, 0, 0, 1)
+>>> qs.multiply(i, j).T, qs.multiply(j, i).T
+(Matrix([[0, 0, 0, 1]]), Matrix([[0, 0, 0, -1]]))
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.algebras.quaternion import Quaternion
+
+__all__ = [
+    "assert_identity",
+    "conjugate",
+    "cross",
+    "dot",
+    "from_axis_angle",
+    "left_matrix",
+    "multiply",
+    "norm_squared",
+    "pure",
+    "quaternion",
+    "quaternion_symbols",
+    "right_matrix",
+    "scalar_part",
+    "skew",
+    "unit_vector",
+    "vector",
+    "vector_part",
+]
+
+
+def quaternion(a, b, c, d) -> sp.Matrix:
+    """The quaternion ``a + b i + c j + d k`` as the column ``[a, b, c, d]``."""
+    return sp.Matrix([a, b, c, d])
+
+
+def quaternion_symbols(names: str = "a b c d") -> sp.Matrix:
+    """A quaternion of four real symbols, e.g. ``quaternion_symbols("e f g h")``.
+
+    >>> quaternion_symbols().T
+    Matrix([[a, b, c, d]])
+    """
+    syms = sp.symbols(names, real=True)
+    if len(syms) != 4:
+        raise ValueError(f"Expected `names` to name 4 symbols, got {len(syms)}: {names!r}")
+    return quaternion(*syms)
+
+
+def vector(x, y, z) -> sp.Matrix:
+    """The 3D vector ``[x, y, z]`` as a column."""
+    return sp.Matrix([x, y, z])
+
+
+def _check(q: sp.Matrix, n: int, name: str) -> sp.Matrix:
+    q = sp.Matrix(q)
+    if q.shape != (n, 1):
+        raise ValueError(f"Expected `{name}` to be a {n}×1 sympy Matrix, got shape {q.shape}")
+    return q
+
+
+def _to_sympy(q: sp.Matrix) -> Quaternion:
+    return Quaternion(*_check(q, 4, "q"))
+
+
+def multiply(p: sp.Matrix, q: sp.Matrix) -> sp.Matrix:
+    """The product ``p q``, computed by sympy's ``Quaternion`` and expanded.
+
+    >>> p, q = quaternion_symbols(), quaternion_symbols("e f g h")
+    >>> multiply(p, q)[0]
+    a*e - b*f - c*g - d*h
+    """
+    r = _to_sympy(p) * _to_sympy(q)
+    return sp.Matrix([r.a, r.b, r.c, r.d]).applyfunc(sp.expand)
+
+
+def conjugate(q: sp.Matrix) -> sp.Matrix:
+    """``q* = [a, −b, −c, −d]``."""
+    q = _check(q, 4, "q")
+    return sp.Matrix([q[0], -q[1], -q[2], -q[3]])
+
+
+def norm_squared(q: sp.Matrix) -> sp.Expr:
+    """``‖q‖² = a² + b² + c² + d²``."""
+    q = _check(q, 4, "q")
+    return sp.expand(sum(x**2 for x in q))
+
+
+def scalar_part(q: sp.Matrix) -> sp.Expr:
+    """``s`` of ``q = [s, v]``."""
+    return _check(q, 4, "q")[0]
+
+
+def vector_part(q: sp.Matrix) -> sp.Matrix:
+    """``v`` of ``q = [s, v]``, a 3×1 matrix."""
+    return _check(q, 4, "q")[1:, 0]
+
+
+def pure(v: sp.Matrix) -> sp.Matrix:
+    """The pure quaternion ``[0, v]`` of a 3D vector."""
+    v = _check(v, 3, "v")
+    return sp.Matrix([0, *v])
+
+
+def dot(u: sp.Matrix, v: sp.Matrix) -> sp.Expr:
+    """``u · v`` of two 3D vectors, expanded."""
+    return sp.expand(_check(u, 3, "u").dot(_check(v, 3, "v")))
+
+
+def cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
+    """``u × v`` of two 3D vectors, expanded."""
+    return _check(u, 3, "u").cross(_check(v, 3, "v")).applyfunc(sp.expand)
+
+
+def skew(u: sp.Matrix) -> sp.Matrix:
+    """The cross-product matrix ``[u]×`` with ``skew(u) @ v == cross(u, v)``."""
+    x, y, z = _check(u, 3, "u")
+    return sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+def left_matrix(q: sp.Matrix) -> sp.Matrix:
+    """``L(q)``: ``left_matrix(q) @ p == multiply(q, p)``."""
+    a, b, c, d = _check(q, 4, "q")
+    return sp.Matrix([[a, -b, -c, -d], [b, a, -d, c], [c, d, a, -b], [d, -c, b, a]])
+
+
+def right_matrix(q: sp.Matrix) -> sp.Matrix:
+    """``R(q)``: ``right_matrix(q) @ p == multiply(p, q)``."""
+    a, b, c, d = _check(q, 4, "q")
+    return sp.Matrix([[a, -b, -c, -d], [b, a, d, -c], [c, -d, a, b], [d, c, -b, a]])
+
+
+def unit_vector(polar, azimuth) -> sp.Matrix:
+    """A general unit vector ``[sin φ cos λ, sin φ sin λ, cos φ]``.
+
+    Its norm is 1 identically, so sympy can simplify expressions that hold only
+    for unit axes without being told ``‖u‖ = 1``.
+
+    >>> phi, lam = sp.symbols("phi lambda", real=True)
+    >>> sp.simplify(dot(unit_vector(phi, lam), unit_vector(phi, lam)))
+    1
+    """
+    return vector(sp.sin(polar) * sp.cos(azimuth), sp.sin(polar) * sp.sin(azimuth), sp.cos(polar))
+
+
+def from_axis_angle(axis: sp.Matrix, angle) -> sp.Matrix:
+    """``[cos(θ/2), sin(θ/2) u]`` for a unit axis ``u`` (not normalised here)."""
+    u = _check(axis, 3, "axis")
+    return sp.Matrix([sp.cos(angle / 2), *(sp.sin(angle / 2) * u)])
+
+
+def assert_identity(lhs, rhs, what: str = "identity") -> None:
+    """Raise ``AssertionError`` unless ``lhs − rhs`` simplifies to zero.
+
+    Works for scalars and matrices; the message shows the non-zero difference.
+
+    >>> x = sp.Symbol("x")
+    >>> assert_identity(sp.sin(x) ** 2 + sp.cos(x) ** 2, 1)
+    >>> assert_identity(x, 2 * x, "x = 2x")
+    Traceback (most recent call last):
+    ...
+    AssertionError: x = 2x does not hold: lhs - rhs simplifies to -x
+    """
+    diff = sp.simplify(sp.expand(sp.sympify(lhs) - sp.sympify(rhs)))
+    zero = diff.is_zero_matrix if isinstance(diff, sp.MatrixBase) else diff == 0
+    if not zero:
+        raise AssertionError(f"{what} does not hold: lhs - rhs simplifies to {diff}")
