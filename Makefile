@@ -13,7 +13,7 @@ HTML   := _build/html
 # --all rebuilds every page so that no warning hides behind the build cache.
 JB_STRICT := -W -n --keep-going --all
 
-.PHONY: help venv book test unit nbval lint strict-book browser notebooks serve lab bench clean
+.PHONY: help venv venv-rebuild book test unit nbval lint strict-book browser notebooks serve lab bench clean
 
 help:
 	@echo "make book       build the site into $(HTML) (strict: any warning fails)"
@@ -23,15 +23,23 @@ help:
 	@echo "make lab        open the notebooks in JupyterLab with the project's kernel"
 	@echo "make bench      time quatrot against scipy (a benchmark, not a test)"
 
-$(STAMP): requirements.txt pyproject.toml
-	rm -rf $(VENV)
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r requirements.txt
-	# The notebooks' kernel ("python3") is this environment's Python, whatever
-	# kernels the machine has elsewhere.
-	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (quatrot)" >/dev/null
-	touch $@
+# The environment is rebuilt only when requirements.txt changes (quatrot itself is
+# installed editable, so code changes need no reinstall). flock serialises
+# concurrent make runs, and the check is repeated under the lock so that a second
+# run waits for the first instead of deleting the environment under it.
+$(STAMP): requirements.txt
+	@flock $(VENV).lock $(MAKE) --no-print-directory venv-rebuild
+
+venv-rebuild:
+	@if [ -f $(STAMP) ] && [ $(STAMP) -nt requirements.txt ]; then exit 0; fi; \
+	set -e; \
+	echo "creating $(VENV) from requirements.txt"; \
+	rm -rf $(VENV); \
+	$(PYTHON) -m venv $(VENV); \
+	$(BIN)/python -m pip install --quiet --upgrade pip; \
+	$(BIN)/python -m pip install --quiet -r requirements.txt; \
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (quatrot)" >/dev/null; \
+	touch $(STAMP)
 
 venv: $(STAMP)
 
