@@ -13,7 +13,16 @@ HTML   := _build/html
 # --all rebuilds every page so that no warning hides behind the build cache.
 JB_STRICT := -W -n --keep-going --all
 
-.PHONY: help venv venv-rebuild book test unit nbval lint strict-book browser notebooks serve lab bench clean
+# The site serves its own MathJax (readers are often offline): the npm registry's
+# tarball of a pinned release, checked against its sha512 (the registry's
+# `dist.integrity`, in hex), unpacked into book/_static/mathjax/ (not committed).
+# Only the CommonHTML build and what it loads on demand are kept.
+MATHJAX_VERSION := 3.2.2
+MATHJAX_SHA512  := 06df9249553c7811b6ef30a155ec0e89c62ced7b1db78d2a9b8f94a47c97ee4d3f3bd36588f73ec7bee4d7f144b0fb2328f64626fb5164cd6f3be81e5b43a11b
+MATHJAX_DIR     := book/_static/mathjax
+MATHJAX         := $(MATHJAX_DIR)/.mathjax-$(MATHJAX_VERSION)
+
+.PHONY: help venv venv-rebuild mathjax book test unit nbval lint strict-book browser notebooks serve lab bench clean
 
 help:
 	@echo "make book       build the site into $(HTML) (strict: any warning fails)"
@@ -43,7 +52,22 @@ venv-rebuild:
 
 venv: $(STAMP)
 
-book: $(STAMP)
+$(MATHJAX):
+	@command -v npm >/dev/null || { echo "npm is needed to fetch MathJax: apt-get install npm"; exit 1; }
+	rm -rf $(MATHJAX_DIR) $(MATHJAX_DIR).tmp
+	mkdir -p $(MATHJAX_DIR).tmp
+	cd $(MATHJAX_DIR).tmp && npm pack --silent mathjax@$(MATHJAX_VERSION) >/dev/null
+	echo "$(MATHJAX_SHA512)  $(MATHJAX_DIR).tmp/mathjax-$(MATHJAX_VERSION).tgz" | sha512sum --check --quiet
+	tar -xzf $(MATHJAX_DIR).tmp/mathjax-$(MATHJAX_VERSION).tgz -C $(MATHJAX_DIR).tmp package/es5 package/LICENSE
+	cd $(MATHJAX_DIR).tmp/package/es5 && rm -rf tex-svg*.js tex-mml-*.js mml-*.js tex-chtml-full*.js node-main.js output/svg.js output/svg
+	mv $(MATHJAX_DIR).tmp/package/LICENSE $(MATHJAX_DIR).tmp/package/es5/LICENSE
+	mv $(MATHJAX_DIR).tmp/package/es5 $(MATHJAX_DIR)
+	rm -rf $(MATHJAX_DIR).tmp
+	touch $@
+
+mathjax: $(MATHJAX)
+
+book: $(STAMP) $(MATHJAX)
 	$(BIN)/jupyter-book build . $(JB_STRICT)
 	@echo "$(abspath $(HTML)/index.html)"
 
@@ -61,8 +85,10 @@ nbval: $(STAMP)
 
 strict-book: book
 
+# Headless Chromium (Debian's /usr/bin/chromium, installed by .ci/run) over the
+# site that `make book` built in $(HTML); screenshots go to _build/screenshots/.
 browser: $(STAMP)
-	$(BIN)/python -m pytest tests -m browser
+	$(BIN)/python -m pytest tests/browser -m browser
 
 test: lint unit nbval strict-book browser
 

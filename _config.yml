@@ -3,10 +3,10 @@ title: 四元数与三维旋转
 author: quatrot 作者组
 copyright: "2026"
 logo: ""
-language: zh_CN
 
 # Only the pages listed in _toc.yml are built; everything else in the
-# repository (the package, the tests, the virtual environment) is not a page.
+# repository (the package, the tests, the virtual environment, tool caches) is
+# not a page.
 only_build_toc_files: true
 exclude_patterns:
   - .venv/*
@@ -14,8 +14,15 @@ exclude_patterns:
   - src/*
   - tests/*
   - benchmarks/*
+  - site/*
+  - tools/*
   - README.md
+  - CONTRIBUTING.md
   - "**/.ipynb_checkpoints/*"
+  - .pytest_cache/*
+  - .hypothesis/*
+  - .ruff_cache/*
+  - node_modules/*
 
 # The build never runs a notebook: the site shows exactly the outputs that
 # nbval has just re-computed and compared in `make test`.
@@ -30,15 +37,44 @@ parse:
     - deflist
     - substitution
 
+# The one place of the repository's address: the repository button, the launch
+# buttons (Binder, Colab) and their notebook paths are built from it.
+# TODO(owner): replace with the real public repository before publishing.
+repository:
+  url: https://github.com/quatrot/quaternion-book
+  path_to_book: ""
+  branch: main
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: https://mybinder.org
+  colab_url: https://colab.research.google.com
+
 html:
-  use_repository_button: false
+  use_repository_button: true
   use_issues_button: false
   use_edit_page_button: false
 
 sphinx:
   extra_extensions:
     - sphinx_proof
+  local_extensions:
+    # Chinese search with the book's dictionary (site/search/zh_dict.txt).
+    book_search: site
   config:
+    # The book is in Chinese: page language, theme strings, 定理/引理 in
+    # sphinx-proof's captions and the Chinese search index.
+    language: zh_CN
+    html_search_language: zh
+    html_search_options:
+      dict: site/search/zh_dict.txt
+    html_search_scorer: site/search/scorer.js
+    # Everything a page loads comes from the site itself, so that it works
+    # offline: MathJax is fetched from the npm registry at build time (`make
+    # mathjax`) into book/_static/mathjax/, served as _static/mathjax/.
+    html_static_path:
+      - book/_static
+    mathjax_path: mathjax/tex-chtml.js
     # Sources are offered for download under their own name: book/01-complex.ipynb,
     # not book/01-complex.ipynb.txt.
     html_sourcelink_suffix: ""

@@ -1,0 +1,103 @@
+"""Chinese full-text search for the book's site.
+
+Sphinx's own Chinese search (``sphinx.search.zh``) splits text with jieba's default
+dictionary, where the book's vocabulary is missing: "四元数" comes out as "四元" + "数",
+"万向节锁" as "万向节" + "锁". It also drops every one-character word (so "逆" can never
+be found) and reads Latin words as ``[a-zA-Z0-9_]+`` (so "Graßmann" is indexed as "Gra"
+and "mann"). This extension replaces it with a splitter that
+
+- loads the book's dictionary ``site/search/zh_dict.txt`` into jieba (the same file is
+  passed as ``html_search_options["dict"]``),
+- keeps the one-character words that the dictionary lists (逆, 积),
+- reads Latin words with any Unicode letters (Graßmann, Rodrigues),
+- adds the synonyms of ``site/search/zh_synonyms.txt`` next to each word that has one,
+  so that a reader who types 罗德里格斯 finds a page that writes Rodrigues.
+
+The browser side is unchanged: Sphinx's ``searchtools.js`` looks the query's words up in
+the index this builds, and ``site/search/scorer.js`` orders equal matches by chapter.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from pathlib import Path
+
+from sphinx.application import Sphinx
+from sphinx.search.zh import SearchChinese
+
+HERE = Path(__file__).resolve().parent
+DICTIONARY = HERE / "search" / "zh_dict.txt"
+SYNONYMS = HERE / "search" / "zh_synonyms.txt"
+
+# A Latin word: letters (any script but Han), digits and underscores, apostrophes inside.
+_LATIN = re.compile(r"[^\W\u3400-\u9fff]+(?:'[^\W\u3400-\u9fff]+)*")
+_HAN = re.compile(r"[\u3400-\u9fff]")
+
+
+def _dictionary_words(path: Path) -> list[str]:
+    """Words of a jieba user dictionary (``word [freq] [tag]`` per line, ``#`` comments)."""
+    words = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            words.append(line.split()[0])
+    return words
+
+
+def _synonym_groups(path: Path) -> dict[str, list[str]]:
+    """Map each word (lower case) to the other words of its line."""
+    groups: dict[str, list[str]] = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        words = [w.lower() for w in line.split()]
+        for w in words:
+            groups.setdefault(w, []).extend(x for x in words if x != w)
+    return groups
+
+
+class BookChinese(SearchChinese):
+    """Sphinx's Chinese search with the book's dictionary, Unicode Latin words and synonyms."""
+
+    def init(self, options: dict[str, str]) -> None:
+        import jieba
+
+        jieba.setLogLevel(logging.WARNING)
+        path = Path(options.get("dict") or DICTIONARY)
+        if not path.is_file():
+            raise FileNotFoundError(f"html_search_options['dict']: no such file {path}")
+        jieba.load_userdict(str(path))
+        self._jieba = jieba
+        self.single_words = {w for w in _dictionary_words(path) if len(w) == 1}
+        self.synonyms = _synonym_groups(SYNONYMS)
+        self.latin_words: set[str] = set()
+        super().init({})  # the stemmer; the dictionary is loaded above
+
+    def split(self, input: str) -> list[str]:
+        words = [w.strip() for w in self._jieba.cut_for_search(input)]
+        words = [w for w in words if w and _HAN.search(w)]
+        latin = _LATIN.findall(input)
+        self.latin_words.update(latin)
+        words += latin
+        for w in list(words):
+            words += self.synonyms.get(w.lower(), [])
+        return words
+
+    def word_filter(self, stemmed_word: str) -> bool:
+        return len(stemmed_word) > 1 or stemmed_word in self.single_words
+
+    def stem(self, word: str) -> str:
+        # As Sphinx's zh: a Latin word of three letters or more that the stemmer would
+        # cut below three is kept whole (acronyms).
+        lower = word.lower()
+        stemmed = self.stemmer.stemWord(lower)
+        if word in self.latin_words and len(word) >= 3 and len(stemmed) < 3:
+            return lower
+        return stemmed
+
+
+def setup(app: Sphinx) -> dict[str, object]:
+    app.add_search_language(BookChinese)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
