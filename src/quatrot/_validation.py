@@ -38,14 +38,19 @@ def _all_finite(arr: np.ndarray) -> bool:
 
 def as_array(x, name: str, trailing: tuple[int, ...]) -> np.ndarray:
     """Return ``x`` as a finite float64 array whose shape ends with ``trailing``."""
-    if np.iscomplexobj(x):
+    expected = f"Expected `{name}` to be a real array of shape {_shape_text(trailing)}"
+    try:
+        # Converting without a dtype first shows a list of complex numbers as complex
+        # (and a ragged list fails here, with a message that names the argument).
+        arr = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{expected}: {exc}") from None
+    if np.iscomplexobj(arr):
         raise ValueError(f"Expected `{name}` to be real, got a complex array")
     try:
-        arr = np.asarray(x, dtype=np.float64)
+        arr = np.asarray(arr, dtype=np.float64)
     except (TypeError, ValueError) as exc:
-        raise ValueError(
-            f"Expected `{name}` to be a real array of shape {_shape_text(trailing)}: {exc}"
-        ) from None
+        raise ValueError(f"{expected}: {exc}") from None
     k = len(trailing)
     if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
         raise ValueError(

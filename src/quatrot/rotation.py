@@ -160,8 +160,7 @@ def from_matrix(matrix, *, atol: float = 1e-6) -> np.ndarray:
     array([0., 0., 0., 1.])
     """
     r = as_array(matrix, "matrix", (3, 3))
-    if not (np.ndim(atol) == 0 and np.isfinite(atol) and atol > 0):
-        raise ValueError(f"Expected `atol` to be a positive finite number, got {atol!r}")
+    atol = _as_tolerance(atol)
     _check_rotation(r, atol)
 
     r00, r01, r02 = r[..., 0, 0], r[..., 0, 1], r[..., 0, 2]
@@ -193,6 +192,19 @@ def from_matrix(matrix, *, atol: float = 1e-6) -> np.ndarray:
     out /= np.sqrt(np.einsum("...i,...i->...", out, out))[..., None]
     np.negative(out, where=out[..., :1] < 0, out=out)
     return out
+
+
+def _as_tolerance(atol) -> float:
+    # A string, None, a complex number or an array is refused with the same message
+    # as a negative or non-finite number, not with a TypeError from a comparison.
+    try:
+        ok = np.ndim(atol) == 0 and not np.iscomplexobj(atol) and not isinstance(atol, str)
+        value = float(atol) if ok else np.nan
+    except (TypeError, ValueError):
+        value = np.nan
+    if not (np.isfinite(value) and value > 0):
+        raise ValueError(f"Expected `atol` to be a positive finite number, got {atol!r}")
+    return value
 
 
 def _check_rotation(r: np.ndarray, atol: float) -> None:

@@ -1,0 +1,240 @@
+"""Every bad input of the issue: a ValueError whose message names the argument."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+import quatrot as qr
+
+Q = [1.0, 0.0, 0.0, 0.0]
+V = [1.0, 2.0, 3.0]
+AX = [0.0, 0.0, 1.0]
+R = np.eye(3)
+
+# (function, the valid arguments, name of the argument that is replaced, its position,
+#  its trailing shape)
+ARGUMENTS = [
+    (qr.multiply, (Q, Q), "p", 0, (4,)),
+    (qr.multiply, (Q, Q), "q", 1, (4,)),
+    (qr.conjugate, (Q,), "q", 0, (4,)),
+    (qr.norm, (Q,), "q", 0, (4,)),
+    (qr.inverse, (Q,), "q", 0, (4,)),
+    (qr.pure, (V,), "v", 0, (3,)),
+    (qr.left_matrix, (Q,), "q", 0, (4,)),
+    (qr.right_matrix, (Q,), "q", 0, (4,)),
+    (qr.from_axis_angle, (AX, 1.0), "axis", 0, (3,)),
+    (qr.from_axis_angle, (AX, 1.0), "angle", 1, ()),
+    (qr.to_axis_angle, (Q,), "q", 0, (4,)),
+    (qr.rotate, (Q, V), "q", 0, (4,)),
+    (qr.rotate, (Q, V), "v", 1, (3,)),
+    (qr.rodrigues, (V, AX, 1.0), "v", 0, (3,)),
+    (qr.rodrigues, (V, AX, 1.0), "axis", 1, (3,)),
+    (qr.rodrigues, (V, AX, 1.0), "angle", 2, ()),
+    (qr.to_matrix, (Q,), "q", 0, (4,)),
+    (qr.from_matrix, (R,), "matrix", 0, (3, 3)),
+    (qr.slerp, (Q, Q, 0.5), "q0", 0, (4,)),
+    (qr.slerp, (Q, Q, 0.5), "q1", 1, (4,)),
+    (qr.slerp, (Q, Q, 0.5), "t", 2, ()),
+    (qr.rotation_matrix_2d, (1.0,), "angle", 0, ()),
+    (qr.rotate2d_matrix, ([1.0, 0.0], 1.0), "v", 0, (2,)),
+    (qr.rotate2d_matrix, ([1.0, 0.0], 1.0), "angle", 1, ()),
+    (qr.rotate2d_complex, ([1.0, 0.0], 1.0), "v", 0, (2,)),
+    (qr.rotate2d_complex, ([1.0, 0.0], 1.0), "angle", 1, ()),
+    (qr.rotate2d_exp, ([1.0, 0.0], 1.0), "v", 0, (2,)),
+    (qr.rotate2d_exp, ([1.0, 0.0], 1.0), "angle", 1, ()),
+]
+IDS = [f"{f.__name__}-{name}" for f, _, name, _, _ in ARGUMENTS]
+
+
+def _call(f, args, pos, value):
+    args = list(args)
+    args[pos] = value
+    return f(*args)
+
+
+def _valid(args, pos):
+    return np.asarray(args[pos], dtype=float)
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos", "trailing"), ARGUMENTS, ids=IDS)
+def test_valid_arguments_pass(f, args, name, pos, trailing):
+    # The baseline of every test below: the unmodified call succeeds.
+    _call(f, args, pos, args[pos])
+
+
+def _wrong_shapes(trailing):
+    if trailing == ():
+        return []  # a scalar argument of any shape is a valid batch
+    n = trailing[-1]
+    shapes = [trailing[:-1] + (n - 1,), trailing[:-1] + (n + 1,), (2, n + 1), ()]
+    if len(trailing) == 2:
+        shapes += [(3,), (9,), (2, 3), (4, 4)]
+    return shapes
+
+
+WRONG_SHAPES = [
+    (f, args, name, pos, shape)
+    for f, args, name, pos, trailing in ARGUMENTS
+    for shape in _wrong_shapes(trailing)
+]
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos", "shape"), WRONG_SHAPES)
+def test_wrong_shape(f, args, name, pos, shape):
+    bad = np.ones(shape)
+    message = rf"Expected `{name}` to have shape .*got {re.escape(repr(shape))}"
+    with pytest.raises(ValueError, match=message):
+        _call(f, args, pos, bad)
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos", "trailing"), ARGUMENTS, ids=IDS)
+@pytest.mark.parametrize("bad_value", [np.nan, np.inf, -np.inf])
+@pytest.mark.parametrize("batched", [False, True])
+def test_nan_and_infinity(f, args, name, pos, trailing, bad_value, batched):
+    x = _valid(args, pos)
+    if batched:
+        x = np.stack([x, x, x])
+        x[(1,) + (0,) * len(trailing)] = bad_value
+    else:
+        x = x.copy()
+        x[(0,) * x.ndim] = bad_value
+    with pytest.raises(ValueError, match=rf"Expected `{name}` to be finite.*NaN or infinity"):
+        _call(f, args, pos, x)
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos", "trailing"), ARGUMENTS, ids=IDS)
+def test_complex(f, args, name, pos, trailing):
+    x = _valid(args, pos).astype(complex)
+    with pytest.raises(ValueError, match=rf"Expected `{name}` to be real"):
+        _call(f, args, pos, x)
+    # A complex array is rejected even when every imaginary part is zero ...
+    x = (_valid(args, pos) + 0j).tolist()
+    with pytest.raises(ValueError, match=rf"Expected `{name}` to be real"):
+        _call(f, args, pos, x)
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos", "trailing"), ARGUMENTS, ids=IDS)
+@pytest.mark.parametrize("bad", ["abc", [[1, 2], [3]], {"a": 1}, None])
+def test_not_numbers(f, args, name, pos, trailing, bad):
+    with pytest.raises(ValueError, match=rf"`{name}`"):
+        _call(f, args, pos, bad)
+
+
+ZERO_QUATERNION = [
+    (qr.inverse, (Q,), "q", 0),
+    (qr.rotate, (Q, V), "q", 0),
+    (qr.to_matrix, (Q,), "q", 0),
+    (qr.to_axis_angle, (Q,), "q", 0),
+    (qr.slerp, (Q, Q, 0.5), "q0", 0),
+    (qr.slerp, (Q, Q, 0.5), "q1", 1),
+]
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos"), ZERO_QUATERNION)
+def test_zero_quaternion(f, args, name, pos):
+    with pytest.raises(ValueError, match=rf"Expected `{name}` to be a non-zero quaternion"):
+        _call(f, args, pos, [0.0, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=rf"Expected `{name}` to be a non-zero quaternion"):
+        _call(f, args, pos, [-0.0, 0.0, -0.0, 0.0])
+    # In a batch, the message says where.
+    batch = np.ones((2, 3, 4))
+    batch[1, 2] = 0.0
+    with pytest.raises(ValueError, match=rf"`{name}`.*zero quaternion at index \(1, 2\)"):
+        _call(f, args, pos, batch)
+
+
+@pytest.mark.parametrize(("f", "args", "name", "pos"), ZERO_QUATERNION)
+def test_tiny_quaternion_is_not_zero(f, args, name, pos):
+    # The smallest subnormal quaternion is a valid, non-zero input (but its inverse,
+    # 2e323, is not a float64: `inverse` gets the smallest whose inverse is).
+    tiny = 1e-308 if f is qr.inverse else 5e-324
+    _call(f, args, pos, [0.0, tiny, 0.0, 0.0])
+
+
+@pytest.mark.parametrize(("f", "args", "pos"), [(qr.from_axis_angle, (AX, 1.0), 0),
+                                                (qr.rodrigues, (V, AX, 1.0), 1)])  # fmt: skip
+def test_zero_axis(f, args, pos):
+    with pytest.raises(ValueError, match=r"Expected `axis` to be a non-zero vector"):
+        _call(f, args, pos, [0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"`axis`.*zero vector at index \(2,\)"):
+        _call(f, args, pos, [[1.0, 0, 0], [0, 1e-300, 0], [0.0, 0, 0]])
+    _call(f, args, pos, [0.0, 5e-324, 0.0])  # tiny, but not zero
+
+
+def test_from_matrix_not_orthogonal():
+    for bad in (2 * np.eye(3), np.zeros((3, 3)), np.ones((3, 3)), np.eye(3) + 1e-5):
+        with pytest.raises(ValueError, match=r"Expected `matrix` to be a rotation.*not orthogonal"):
+            qr.from_matrix(bad)
+    batch = np.stack([np.eye(3)] * 4)
+    batch[2, 0, 1] = 0.01
+    with pytest.raises(ValueError, match=r"`matrix`.*not orthogonal at index \(2,\)"):
+        qr.from_matrix(batch)
+
+
+def test_from_matrix_tolerance():
+    # Within atol (default 1e-6) a matrix is accepted; beyond, it is not.
+    r = np.eye(3)
+    r[0, 1] = 1e-7
+    qr.from_matrix(r)
+    r[0, 1] = 1e-5
+    with pytest.raises(ValueError, match=r"`matrix`.*not orthogonal.*atol = 1e-06"):
+        qr.from_matrix(r)
+    qr.from_matrix(r, atol=1e-4)
+    with pytest.raises(ValueError, match=r"`matrix`.*not orthogonal"):
+        qr.from_matrix(np.eye(3) * (1 + 1e-9), atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        np.diag([1.0, 1.0, -1.0]),  # a reflection
+        -np.eye(3),  # the point reflection
+        np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 1]]),  # swapping two axes
+    ],
+)
+def test_from_matrix_negative_determinant(bad):
+    with pytest.raises(ValueError, match=r"Expected `matrix` to be a rotation matrix with det"):
+        qr.from_matrix(bad)
+    batch = np.stack([np.eye(3), bad])
+    with pytest.raises(ValueError, match=r"`matrix`.*determinant.*at index \(1,\)"):
+        qr.from_matrix(batch)
+
+
+def test_from_matrix_zero_determinant():
+    # With a tolerance loose enough to let a singular matrix past the orthogonality
+    # check, the determinant check still refuses it (det = 0 ≤ 0).
+    singular = np.diag([1.0, 1.0, 0.0])
+    with pytest.raises(ValueError, match=r"`matrix`.*determinant"):
+        qr.from_matrix(singular, atol=2.0)
+
+
+@pytest.mark.parametrize(
+    "atol", [0, 0.0, -1e-6, np.nan, np.inf, -np.inf, "1e-6", None, [1e-6], np.array([1e-6, 1]), 1j]
+)
+def test_from_matrix_bad_atol(atol):
+    with pytest.raises(ValueError, match=r"Expected `atol` to be a positive finite number"):
+        qr.from_matrix(np.eye(3), atol=atol)
+
+
+def test_from_matrix_atol_accepts_numbers():
+    for atol in (1e-3, 1, np.float32(1e-3), np.array(1e-3)):
+        qr.from_matrix(np.eye(3), atol=atol)
+
+
+def test_complex_matrix_bad_input():
+    with pytest.raises(ValueError, match=r"Expected `z` to be finite"):
+        qr.complex_matrix(complex(np.nan, 1))
+    with pytest.raises(ValueError, match=r"Expected `z` to be finite"):
+        qr.complex_matrix([1, complex(0, np.inf)])
+    with pytest.raises(ValueError, match=r"Expected `z` to be a complex number"):
+        qr.complex_matrix("abc")
+
+
+def test_inputs_not_broadcastable():
+    with pytest.raises(ValueError):
+        qr.multiply(np.ones((2, 4)), np.ones((3, 4)))
+    with pytest.raises(ValueError):
+        qr.rotate(np.ones((2, 4)), np.ones((3, 3)))
