@@ -93,3 +93,12 @@ def random_quaternions() -> np.ndarray:
 @pytest.fixture(scope="session")
 def all_quaternions(edge_quaternions, random_quaternions) -> np.ndarray:
     return np.vstack([edge_quaternions, random_quaternions])
+
+
+def pytest_ignore_collect(collection_path, config):
+    # `--doctest-modules` would import every conftest.py as a test module named
+    # "conftest"; with a second one in tests/browser/ and no __init__.py, the second
+    # import finds the first in sys.modules and collection stops with "import file
+    # mismatch". Conftest files hold no doctests, so they are not collected as
+    # modules (pytest still loads them as conftests).
+    return collection_path.name == "conftest.py" or None
