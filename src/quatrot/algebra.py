@@ -131,8 +131,12 @@ def inverse(q) -> np.ndarray:
     q = as_quaternion(q)
     qs, sq, m = scaled(q)
     require_nonzero(sq, "q")
-    # q = m q' gives q⁻¹ = q'* / (m ‖q'‖²).
-    return conjugate(qs) / (m * sq)[..., None]
+    # q = m q' gives q⁻¹ = q'* / (m ‖q'‖²); dividing by the two factors one after the
+    # other keeps m ‖q'‖² from overflowing when q⁻¹ itself is representable.
+    out = conjugate(qs) / sq[..., None]
+    if not np.isscalar(m):
+        out /= m[..., None]
+    return out
 
 
 def pure(v) -> np.ndarray:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_quaternion, as_scalar, as_vector, require_nonzero
-from .algebra import scaled
+from .algebra import _TINY, scaled
 
 __all__ = ["from_axis_angle", "rodrigues", "to_axis_angle"]
 
@@ -94,7 +94,17 @@ def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
     sign = np.where(q[..., :1] < 0, -1.0, 1.0)
     a = sign[..., 0] * q[..., 0]
     v = sign * q[..., 1:]
-    s = np.sqrt(np.einsum("...i,...i->...", v, v))
+    sq_v = np.einsum("...i,...i->...", v, v)
+    s = np.sqrt(sq_v)
+    small = sq_v < _TINY
+    if small.any():
+        # ‖v‖² underflows for angles below about 1e-145 and would lose the angle's
+        # relative precision (or all of it): such rows are scaled by their largest
+        # component first. Zero rows stay zero.
+        m = np.max(np.abs(v), axis=-1)
+        m = np.where(m > 0, m, 1.0)
+        vs = v / m[..., None]
+        s = np.where(small, m * np.sqrt(np.einsum("...i,...i->...", vs, vs)), s)
     angle = 2.0 * np.arctan2(s, a)
     identity = s == 0
     axis = np.where(identity[..., None], [1.0, 0.0, 0.0], v / np.where(identity, 1.0, s)[..., None])
