@@ -8,8 +8,8 @@ Tolerances are relative to the sizes involved (a few ulps of the result).
 
 from __future__ import annotations
 
-import numpy as np
 import hypothesis.strategies as st
+import numpy as np
 from hypothesis import assume, example, given
 from numpy.testing import assert_allclose, assert_array_equal
 
@@ -303,7 +303,9 @@ def test_slerp_midpoint(q0, q1):
     assert_allclose(qr.slerp(q0, q1, 0.5), _unit(p + q), rtol=0, atol=4 * EPS)
 
 
-@given(unit_quaternions(), st.floats(-300, 300), st.floats(-16, -6), unit_vectors(), st.floats(0, 1))
+@given(
+    unit_quaternions(), st.floats(-300, 300), st.floats(-16, -6), unit_vectors(), st.floats(0, 1)
+)
 def test_slerp_stable_for_nearby_rotations(q0, e, d, u, t):
     # q1 differs from q0 by 1e-16 … 1e-6: no 0/0, and slerp agrees with the normalised
     # linear interpolation, which differs from it by O(Ω³) < 1e-18 only.
