@@ -1,0 +1,214 @@
+"""Broadcasting over leading axes: shapes, and equality with the element-by-element loop."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+import quatrot as qr
+
+LEADING = [(), (5,), (2, 1), (1, 3), (2, 3), (0,), (2, 0, 3)]
+PAIRS = [
+    ((), ()),
+    ((), (5,)),
+    ((5,), ()),
+    ((5,), (5,)),
+    ((2, 1), (3,)),
+    ((2, 1), (1, 3)),
+    ((3,), (2, 1)),
+    ((4, 1, 3), (2, 1)),
+    ((0,), ()),
+    ((1,), (0,)),
+]
+
+
+def _random(rng, leading, trailing):
+    return rng.normal(size=leading + trailing)
+
+
+def _rotations(rng, leading):
+    return qr.to_matrix(rng.normal(size=leading + (4,)))
+
+
+def _loop(f, args, trailings, out_trailing):
+    """``f`` applied element by element over the broadcast leading shape."""
+    leads = [a.shape[: a.ndim - len(t)] for a, t in zip(args, trailings, strict=True)]
+    leading = np.broadcast_shapes(*leads)
+    full = [np.broadcast_to(a, leading + t) for a, t in zip(args, trailings, strict=True)]
+    out = np.empty(leading + out_trailing)
+    for index in np.ndindex(*leading):
+        out[index] = f(*(a[index] for a in full))
+    return out
+
+
+UNARY = [
+    (qr.conjugate, (4,), (4,)),
+    (qr.norm, (4,), ()),
+    (qr.inverse, (4,), (4,)),
+    (qr.pure, (3,), (4,)),
+    (qr.left_matrix, (4,), (4, 4)),
+    (qr.right_matrix, (4,), (4, 4)),
+    (qr.to_matrix, (4,), (3, 3)),
+    (qr.rotation_matrix_2d, (), (2, 2)),
+]
+
+
+def _name(x):
+    return getattr(x, "__name__", "")
+
+
+@pytest.mark.parametrize(("f", "trailing", "out_trailing"), UNARY, ids=_name)
+@pytest.mark.parametrize("leading", LEADING)
+def test_unary(rng, f, trailing, out_trailing, leading):
+    x = _random(rng, leading, trailing)
+    out = f(x)
+    assert out.shape == leading + out_trailing
+    assert out.dtype == np.float64
+    assert_array_equal(out, _loop(f, [x], [trailing], out_trailing))
+
+
+@pytest.mark.parametrize("leading", LEADING)
+def test_to_axis_angle(rng, leading):
+    q = _random(rng, leading, (4,))
+    axis, angle = qr.to_axis_angle(q)
+    assert axis.shape == leading + (3,) and angle.shape == leading
+    assert_array_equal(axis, _loop(lambda x: qr.to_axis_angle(x)[0], [q], [(4,)], (3,)))
+    assert_array_equal(angle, _loop(lambda x: qr.to_axis_angle(x)[1], [q], [(4,)], ()))
+
+
+@pytest.mark.parametrize("leading", LEADING)
+def test_from_matrix(rng, leading):
+    m = _rotations(rng, leading)
+    out = qr.from_matrix(m)
+    assert out.shape == leading + (4,)
+    assert_array_equal(out, _loop(qr.from_matrix, [m], [(3, 3)], (4,)))
+
+
+@pytest.mark.parametrize("leading", LEADING)
+def test_complex_matrix(rng, leading):
+    z = rng.normal(size=leading) + 1j * rng.normal(size=leading)
+    out = qr.complex_matrix(z)
+    assert out.shape == leading + (2, 2)
+    assert_array_equal(out, _loop(qr.complex_matrix, [z], [()], (2, 2)))
+
+
+BINARY = [
+    (qr.multiply, (4,), (4,), (4,)),
+    (qr.rotate, (4,), (3,), (3,)),
+    (qr.from_axis_angle, (3,), (), (4,)),
+    (qr.rotate2d_matrix, (2,), (), (2,)),
+    (qr.rotate2d_complex, (2,), (), (2,)),
+    (qr.rotate2d_exp, (2,), (), (2,)),
+]
+
+
+@pytest.mark.parametrize(("f", "t1", "t2", "out_trailing"), BINARY, ids=_name)
+@pytest.mark.parametrize(("lead1", "lead2"), PAIRS)
+def test_binary(rng, f, t1, t2, out_trailing, lead1, lead2):
+    x, y = _random(rng, lead1, t1), _random(rng, lead2, t2)
+    out = f(x, y)
+    assert out.shape == np.broadcast_shapes(lead1, lead2) + out_trailing
+    # The batched rotate of one quaternion uses a matrix product, whose rounding can
+    # differ from the single call's in the last bit.
+    expected = _loop(f, [x, y], [t1, t2], out_trailing)
+    assert_allclose(out, expected, rtol=1e-15, atol=1e-15)
+
+
+TRIPLES = [
+    ((), (), ()),
+    ((5,), (), (5,)),
+    ((2, 1), (3,), (1, 1)),
+    ((3,), (2, 1), (4, 1, 1)),
+    ((0,), (), ()),
+]
+
+
+@pytest.mark.parametrize(("l1", "l2", "l3"), TRIPLES)
+def test_slerp(rng, l1, l2, l3):
+    q0, q1, t = _random(rng, l1, (4,)), _random(rng, l2, (4,)), rng.uniform(size=l3)
+    out = qr.slerp(q0, q1, t)
+    assert out.shape == np.broadcast_shapes(l1, l2, l3) + (4,)
+    assert_allclose(out, _loop(qr.slerp, [q0, q1, t], [(4,), (4,), ()], (4,)), rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize(("l1", "l2", "l3"), TRIPLES)
+def test_rodrigues(rng, l1, l2, l3):
+    v, axis, angle = _random(rng, l1, (3,)), _random(rng, l2, (3,)), rng.uniform(-4, 4, size=l3)
+    out = qr.rodrigues(v, axis, angle)
+    assert out.shape == np.broadcast_shapes(l1, l2, l3) + (3,)
+    expected = _loop(qr.rodrigues, [v, axis, angle], [(3,), (3,), ()], (3,))
+    assert_allclose(out, expected, rtol=0, atol=1e-15)
+
+
+def test_issue_shapes(rng):
+    # The shapes of the brief: one quaternion, five, and a (2, 1) grid, against (3, ·) batches.
+    v = rng.normal(size=(3, 3))
+    for shape, expected in [((4,), (3, 3)), ((5, 4), None), ((2, 1, 4), (2, 3, 3))]:
+        q = rng.normal(size=shape)
+        if expected is None:
+            with pytest.raises(ValueError):
+                qr.rotate(q, v)  # 5 quaternions cannot pair with 3 vectors
+            continue
+        assert qr.rotate(q, v).shape == expected
+        assert qr.multiply(q, rng.normal(size=(3, 4))).shape == expected[:-1] + (4,)
+
+
+def test_one_quaternion_many_vectors_equals_many_copies(rng):
+    # The two code paths of rotate (one rotation for all vectors, and one per vector).
+    q = rng.normal(size=4)
+    v = rng.normal(size=(1000, 3))
+    assert_allclose(qr.rotate(q, v), qr.rotate(np.tile(q, (1000, 1)), v), rtol=0, atol=1e-15)
+    assert_allclose(qr.rotate(q[None], v), qr.rotate(q, v), rtol=0, atol=1e-15)
+
+
+def test_non_contiguous_and_other_dtypes(rng):
+    q = rng.normal(size=(6, 8))[:, ::2]  # a strided view
+    v = np.asfortranarray(rng.normal(size=(6, 3)))
+    assert_allclose(qr.rotate(q, v), qr.rotate(np.ascontiguousarray(q), np.ascontiguousarray(v)))
+    q32 = q.astype(np.float32)
+    assert_array_equal(qr.to_matrix(q32), qr.to_matrix(q32.astype(float)))
+    ints, floats = [1, 2, 3, 4], [1.0, 2.0, 3.0, 4.0]
+    assert_array_equal(qr.multiply(ints, ints), qr.multiply(floats, floats))
+    assert qr.multiply(np.arange(4), np.arange(4)).dtype == np.float64
+
+
+CALLS = [
+    (qr.multiply, [(5, 4), (5, 4)]),
+    (qr.conjugate, [(5, 4)]),
+    (qr.norm, [(5, 4)]),
+    (qr.inverse, [(5, 4)]),
+    (qr.pure, [(5, 3)]),
+    (qr.left_matrix, [(5, 4)]),
+    (qr.right_matrix, [(5, 4)]),
+    (qr.from_axis_angle, [(5, 3), (5,)]),
+    (qr.to_axis_angle, [(5, 4)]),
+    (qr.rotate, [(5, 4), (5, 3)]),
+    (qr.rotate, [(4,), (5, 3)]),
+    (qr.rodrigues, [(5, 3), (5, 3), (5,)]),
+    (qr.to_matrix, [(5, 4)]),
+    (qr.slerp, [(5, 4), (5, 4), (5,)]),
+    (qr.rotation_matrix_2d, [(5,)]),
+    (qr.rotate2d_matrix, [(5, 2), (5,)]),
+    (qr.rotate2d_complex, [(5, 2), (5,)]),
+    (qr.rotate2d_exp, [(5, 2), (5,)]),
+]
+
+
+@pytest.mark.parametrize(("f", "shapes"), CALLS, ids=_name)
+def test_inputs_not_modified_nor_shared(rng, f, shapes):
+    args = [rng.normal(size=s) for s in shapes]
+    copies = [a.copy() for a in args]
+    out = f(*args)
+    for a, c in zip(args, copies, strict=True):
+        assert_array_equal(a, c)
+    for o in out if isinstance(out, tuple) else (out,):
+        assert not any(np.shares_memory(o, a) for a in args)
+
+
+def test_from_matrix_input_not_modified(rng):
+    m = _rotations(rng, (5,))
+    c = m.copy()
+    out = qr.from_matrix(m)
+    assert_array_equal(m, c)
+    assert not np.shares_memory(out, m)
