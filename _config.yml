@@ -61,6 +61,8 @@ sphinx:
   local_extensions:
     # Chinese search with the book's dictionary (site/search/zh_dict.txt).
     book_search: site
+    # Drops the duplicate sphinx-thebe script that threw on every page.
+    book_html: site
   config:
     # The book is in Chinese: page language, theme strings, 定理/引理 in
     # sphinx-proof's captions and the Chinese search index.
@@ -69,17 +71,28 @@ sphinx:
     html_search_options:
       dict: site/search/zh_dict.txt
     html_search_scorer: site/search/scorer.js
+    # pydata-sphinx-theme reads the colour mode from here (no default: every page
+    # logged "Got invalid theme mode"); auto follows the reader's light/dark setting.
+    html_context:
+      default_mode: auto
     # Everything a page loads comes from the site itself, so that it works
     # offline: MathJax is fetched from the npm registry at build time (`make
     # mathjax`) into book/_static/mathjax/, served as _static/mathjax/.
     html_static_path:
       - book/_static
     mathjax_path: mathjax/tex-chtml.js
+    # Without MathJax's "noundefined" package a misspelt macro is a visible TeX
+    # error (merror) that the browser tests catch, not quietly red text.
+    mathjax3_config:
+      tex:
+        packages:
+          "[-]":
+            - noundefined
     # Sources are offered for download under their own name: book/01-complex.ipynb,
     # not book/01-complex.ipynb.txt.
     html_sourcelink_suffix: ""
     html_show_copyright: true
     nitpicky: true
-    # Each page's download button offers the notebook itself.
-    html_theme_options:
-      use_download_button: true
+    # No html_theme_options here: it would replace, not extend, the theme options
+    # that jupyter-book makes from `html:`, `repository:` and `launch_buttons:`
+    # (the download, repository and launch buttons all vanished with it).

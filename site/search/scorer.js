@@ -4,14 +4,15 @@
  * so every page that mentions 逆 scores the same, and ties are broken by title, which
  * puts 勘误 (errata) and 前言 (the preface) before the chapters. A reader who types a
  * term wants the chapter that explains it, and in this book a concept is introduced
- * in the first chapter that uses it. So among equal scores, a chapter (book/NN-slug)
- * comes before the preface and the errata, and an earlier chapter before a later one.
+ * in the first chapter that uses it. So among equal scores, a chapter (book/NN-slug,
+ * NN from 01) comes before the preface, the quick start (00) and the errata, and an
+ * earlier chapter before a later one.
  * The bonus is below 1, so it never overrides a real difference in score.
  */
 var Scorer = {
   score: (result) => {
     const [docname, , , , score] = result;
-    const chapter = /^book\/(\d\d)-/.exec(docname);
+    const chapter = /^book\/(0[1-9]|[1-9]\d)-/.exec(docname);
     return chapter ? score + (100 - Number(chapter[1])) / 1000 : score;
   },
 
