@@ -138,7 +138,7 @@ async () => {
                     cls: a.className});
   }
   out.ids = [...document.querySelectorAll('[id]')].map((el) => el.id);
-  for (const el of article.querySelectorAll('div.proof')) {
+  for (const el of article.querySelectorAll('div.proof.theorem, div.proof.lemma')) {
     const title = el.querySelector('.admonition-title');
     const caption = title ? title.querySelector('.caption-number') : null;
     const kind = ['theorem', 'lemma'].find((k) => el.classList.contains(k)) || el.className;
