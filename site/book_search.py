@@ -98,6 +98,17 @@ class BookChinese(SearchChinese):
         return stemmed
 
 
+def _paths_from_confdir(app: Sphinx, config) -> None:
+    """Sphinx opens html_search_scorer and the search dictionary relative to the
+    directory the build was started in; make them relative to the book's instead."""
+    if config.html_search_scorer and not Path(config.html_search_scorer).is_absolute():
+        config.html_search_scorer = str(Path(app.confdir) / config.html_search_scorer)
+    options = config.html_search_options
+    if options.get("dict") and not Path(options["dict"]).is_absolute():
+        config.html_search_options = {**options, "dict": str(Path(app.confdir) / options["dict"])}
+
+
 def setup(app: Sphinx) -> dict[str, object]:
     app.add_search_language(BookChinese)
+    app.connect("config-inited", _paths_from_confdir)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
