@@ -36,8 +36,11 @@ def _all_finite(arr: np.ndarray) -> bool:
     return bool(np.isfinite(total)) or bool(np.isfinite(arr).all())
 
 
-def as_array(x, name: str, trailing: tuple[int, ...]) -> np.ndarray:
-    """Return ``x`` as a finite float64 array whose shape ends with ``trailing``."""
+def as_array(x, name: str, trailing: tuple[int, ...], *, finite: bool = True) -> np.ndarray:
+    """Return ``x`` as a finite float64 array whose shape ends with ``trailing``.
+
+    ``finite=False`` leaves the finiteness check to the caller (which must do it).
+    """
     expected = f"Expected `{name}` to be a real array of shape {_shape_text(trailing)}"
     try:
         # Converting without a dtype first shows a list of complex numbers as complex
@@ -56,7 +59,7 @@ def as_array(x, name: str, trailing: tuple[int, ...]) -> np.ndarray:
         raise ValueError(
             f"Expected `{name}` to have shape {_shape_text(trailing)}, got {arr.shape}"
         )
-    if not _all_finite(arr):
+    if finite and not _all_finite(arr):
         raise ValueError(f"Expected `{name}` to be finite, but it contains NaN or infinity")
     return arr
 

@@ -8,32 +8,69 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_array, as_quaternion, as_vector, index_text, require_nonzero
-from .algebra import scaled
+from ._validation import (
+    _all_finite,
+    as_array,
+    as_quaternion,
+    as_vector,
+    index_text,
+    require_nonzero,
+)
+from .algebra import _HUGE, _TINY, scaled
 
 __all__ = ["from_matrix", "rotate", "to_matrix"]
 
 
-def _matrix_of_scaled(q: np.ndarray, sq: np.ndarray) -> np.ndarray:
-    # Theorem 11 for q/‖q‖: every quadratic term is divided by ‖q‖², which is
-    # the same as replacing 2 by s = 2/‖q‖², with no square root.
+# Large batches are processed in blocks of rows, so that the dozen temporaries of
+# a formula stay in the CPU cache instead of each making a trip through memory;
+# within a block every operation is one vectorised numpy call. Blocks change the
+# speed only: each row is computed with the same operations in the same order.
+_BLOCK = 4096
+
+
+def _components(rows: np.ndarray) -> np.ndarray:
+    """The columns of ``rows`` (shape (n, k)) as k contiguous arrays, shape (k, n)."""
+    return np.ascontiguousarray(rows.T)
+
+
+def _scaled_components(rows: np.ndarray, q: np.ndarray, name: str):
+    """``a, b, c, d, ‖q'‖²`` of a block of quaternions, rescaled as ``algebra.scaled`` does.
+
+    ``q`` is the whole argument, used only to name the index of a zero quaternion.
+    """
+    a, b, c, d = _components(rows)
+    # The order of einsum's sum of products, so that the bits are those of scaled();
+    # an overflow here (huge q) is expected and handled by the rescaling below.
+    with np.errstate(over="ignore"):
+        sq = (a * a + c * c) + (b * b + d * d)
+    if not ((sq >= _TINY) & (sq <= _HUGE)).all():
+        qs, sq, _ = scaled(rows)
+        if (sq == 0).any():
+            require_nonzero(np.einsum("...i,...i->...", q, q), name)
+        a, b, c, d = _components(qs)
+    return a, b, c, d, sq
+
+
+def _matrix_rows(a, b, c, d, sq) -> np.ndarray:
+    """Theorem 11 for q/‖q‖ as nine rows ``R00, R01, …, R22`` of shape (9, n)."""
+    # Every quadratic term is divided by ‖q‖², which is the same as replacing 2 by
+    # s = 2/‖q‖², with no square root.
     s = 2.0 / sq
-    a, b, c, d = np.moveaxis(q, -1, 0)
     sb, sc, sd = s * b, s * c, s * d
     ab, ac, ad = a * sb, a * sc, a * sd
     bb, bc, bd = b * sb, b * sc, b * sd
     cc, cd, dd = c * sc, c * sd, d * sd
-    out = np.empty(np.shape(a) + (3, 3), dtype=np.float64)
-    out[..., 0, 0] = 1.0 - (cc + dd)
-    out[..., 0, 1] = bc - ad
-    out[..., 0, 2] = bd + ac
-    out[..., 1, 0] = bc + ad
-    out[..., 1, 1] = 1.0 - (bb + dd)
-    out[..., 1, 2] = cd - ab
-    out[..., 2, 0] = bd - ac
-    out[..., 2, 1] = cd + ab
-    out[..., 2, 2] = 1.0 - (bb + cc)
-    return out
+    m = np.empty((9, a.shape[0]))
+    np.subtract(1.0, cc + dd, out=m[0])
+    np.subtract(bc, ad, out=m[1])
+    np.add(bd, ac, out=m[2])
+    np.add(bc, ad, out=m[3])
+    np.subtract(1.0, bb + dd, out=m[4])
+    np.subtract(cd, ab, out=m[5])
+    np.subtract(bd, ac, out=m[6])
+    np.add(cd, ab, out=m[7])
+    np.subtract(1.0, bb + cc, out=m[8])
+    return m
 
 
 def to_matrix(q) -> np.ndarray:
@@ -75,9 +112,11 @@ def to_matrix(q) -> np.ndarray:
            [ 0.,  1.,  0.]])
     """
     q = as_quaternion(q)
-    qs, sq, _ = scaled(q)
-    require_nonzero(sq, "q")
-    return _matrix_of_scaled(qs, sq)
+    rows = q.reshape(-1, 4)
+    out = np.empty((rows.shape[0], 9))
+    for i in range(0, rows.shape[0], _BLOCK):
+        out[i : i + _BLOCK] = _matrix_rows(*_scaled_components(rows[i : i + _BLOCK], q, "q")).T
+    return out.reshape(q.shape[:-1] + (3, 3))
 
 
 def rotate(q, v) -> np.ndarray:
@@ -112,14 +151,41 @@ def rotate(q, v) -> np.ndarray:
     >>> np.round(rotate(q, [0, 1, 0]), 12) + 0.0
     array([0., 0., 1.])
     """
-    m = to_matrix(q)
-    v = as_vector(v)
-    if m.ndim == 2:
-        # One rotation for many vectors: a single matrix product over contiguous rows.
-        return v @ m.T
-    # R v for each pair, written out so that it broadcasts without a Python loop.
-    vb = v[..., None, :]
-    return m[..., 0] * vb[..., 0] + m[..., 1] * vb[..., 1] + m[..., 2] * vb[..., 2]
+    q = as_quaternion(q)
+    v = as_array(v, "v", (3,), finite=False)  # checked below, block by block
+    shape = np.broadcast_shapes(q.shape[:-1], v.shape[:-1]) + (3,)
+    if q.ndim == 1:
+        # One rotation for many vectors: matrix products over contiguous rows.
+        m_t = to_matrix(q).T
+        rows = v.reshape(-1, 3)
+        out = np.empty(rows.shape)
+        # With R finite and orthogonal, R v is finite exactly when v is (or when v is
+        # so large that R v overflows), so checking each block just written, still in
+        # the cache, replaces a separate pass over v; the warnings of a non-finite v
+        # are silenced, since it is reported as an error.
+        with np.errstate(invalid="ignore", over="ignore"):
+            for i in range(0, rows.shape[0], _BLOCK):
+                block = out[i : i + _BLOCK]
+                np.matmul(rows[i : i + _BLOCK], m_t, out=block)
+                if not _all_finite(block):
+                    as_vector(v)  # raises, naming `v`, if v is not finite
+        return out.reshape(shape)
+    # One rotation per vector: R is made block by block and used at once, never stored.
+    qrows = np.broadcast_to(q, shape[:-1] + (4,)).reshape(-1, 4)
+    vrows = np.broadcast_to(v, shape).reshape(-1, 3)
+    out = np.empty(vrows.shape)
+    for i in range(0, vrows.shape[0], _BLOCK):
+        m = _matrix_rows(*_scaled_components(qrows[i : i + _BLOCK], q, "q"))
+        x, y, z = _components(vrows[i : i + _BLOCK])
+        # The rows of R v, as ((R_i0 x + R_i1 y) + R_i2 z); v is checked as above.
+        with np.errstate(invalid="ignore", over="ignore"):
+            w = m[0::3] * x
+            w += m[1::3] * y
+            w += m[2::3] * z
+        if not _all_finite(w):
+            as_vector(v)
+        out[i : i + _BLOCK] = w.T
+    return out.reshape(shape)
 
 
 def from_matrix(matrix, *, atol: float = 1e-6) -> np.ndarray:
@@ -161,37 +227,63 @@ def from_matrix(matrix, *, atol: float = 1e-6) -> np.ndarray:
     """
     r = as_array(matrix, "matrix", (3, 3))
     atol = _as_tolerance(atol)
-    _check_rotation(r, atol)
+    rows = r.reshape(-1, 9)
+    out = np.empty((rows.shape[0], 4))
+    for i in range(0, rows.shape[0], _BLOCK):
+        out[i : i + _BLOCK] = _quaternion_rows(_components(rows[i : i + _BLOCK]), r, atol).T
+    return out.reshape(r.shape[:-2] + (4,))
 
-    r00, r01, r02 = r[..., 0, 0], r[..., 0, 1], r[..., 0, 2]
-    r10, r11, r12 = r[..., 1, 0], r[..., 1, 1], r[..., 1, 2]
-    r20, r21, r22 = r[..., 2, 0], r[..., 2, 1], r[..., 2, 2]
+
+def _quaternion_rows(entries: np.ndarray, r: np.ndarray, atol: float) -> np.ndarray:
+    """Shepperd's method on a block: ``entries`` (9, n) are R00, R01, …, R22; rows of q (4, n).
+
+    ``r`` is the whole argument, used only for the error message of a non-rotation.
+    """
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
+    # The checks of _check_rotation, with the same formulas; on a failure it is run
+    # on the whole argument to report the index and the error.
+    c0, c1, c2 = (r00, r10, r20), (r01, r11, r21), (r02, r12, r22)
+
+    def dot(x, y):
+        return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
+
+    err = np.maximum.reduce(
+        [
+            np.abs(dot(c0, c0) - 1.0),
+            np.abs(dot(c1, c1) - 1.0),
+            np.abs(dot(c2, c2) - 1.0),
+            np.abs(dot(c0, c1)),
+            np.abs(dot(c0, c2)),
+            np.abs(dot(c1, c2)),
+        ]
+    )
+    det = (
+        r00 * (r11 * r22 - r21 * r12)
+        - r10 * (r01 * r22 - r21 * r02)
+        + r20 * (r01 * r12 - r11 * r02)
+    )
+    if (err > atol).any() or (det <= 0).any():
+        _check_rotation(r, atol)
+
     trace = r00 + r11 + r22
-    # Rows 0..3 are 4a², 4b², 4c², 4d² and the candidate quaternions that pivot on them.
-    diag = np.stack([trace, r00, r11, r22], axis=-1)
-    pivot = np.argmax(diag, axis=-1)
-
-    out = np.empty(r.shape[:-2] + (4,), dtype=np.float64)
+    # 4a², 4b², 4c², 4d² are 1 + tr R and 1 + 2Rᵢᵢ − tr R: the largest (at least 1) is
+    # the pivot, and the other components come from sums and differences of
+    # off-diagonal entries, without division.
+    pivot = np.argmax(np.stack([trace, r00, r11, r22]), axis=0)
     s12, d12 = r21 + r12, r21 - r12  # 4cd, 4ab
     s02, d02 = r02 + r20, r02 - r20  # 4bd, 4ac
     s01, d01 = r10 + r01, r10 - r01  # 4bc, 4ad
-    cases = (
-        (1.0 + trace, d12, d02, d01),  # pivot a: 4a², 4ab, 4ac, 4ad
-        (d12, 1.0 + 2.0 * r00 - trace, s01, s02),  # pivot b: 4ab, 4b², 4bc, 4bd
-        (d02, s01, 1.0 + 2.0 * r11 - trace, s12),  # pivot c: 4ac, 4bc, 4c², 4cd
-        (d01, s02, s12, 1.0 + 2.0 * r22 - trace),  # pivot d: 4ad, 4bd, 4cd, 4d²
-    )
-    for k, comps in enumerate(cases):
-        sel = pivot == k
-        if not sel.any():
-            continue
-        for i, comp in enumerate(comps):
-            out[..., i][sel] = comp[sel]
-    # Each row is 4x·q for the pivot component x ≠ 0; normalising removes the factor
-    # and its sign is fixed so that a ≥ 0.
-    out /= np.sqrt(np.einsum("...i,...i->...", out, out))[..., None]
-    np.negative(out, where=out[..., :1] < 0, out=out)
-    return out
+    x = np.empty((4, pivot.shape[0]))
+    # Columns: pivot a (4a², 4ab, 4ac, 4ad), b (4ab, 4b², 4bc, 4bd), c, d.
+    np.choose(pivot, (1.0 + trace, d12, d02, d01), out=x[0])
+    np.choose(pivot, (d12, 1.0 + 2.0 * r00 - trace, s01, s02), out=x[1])
+    np.choose(pivot, (d02, s01, 1.0 + 2.0 * r11 - trace, s12), out=x[2])
+    np.choose(pivot, (d01, s02, s12, 1.0 + 2.0 * r22 - trace), out=x[3])
+    # Each column is 4x·q for the pivot component x ≠ 0; normalising removes the
+    # factor, and its sign is fixed so that a ≥ 0.
+    x /= np.sqrt((x[0] * x[0] + x[2] * x[2]) + (x[1] * x[1] + x[3] * x[3]))
+    np.negative(x, where=x[0] < 0, out=x)
+    return x
 
 
 def _as_tolerance(atol) -> float:
