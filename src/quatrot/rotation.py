@@ -155,20 +155,26 @@ def rotate(q, v) -> np.ndarray:
     v = as_array(v, "v", (3,), finite=False)  # checked below, block by block
     shape = np.broadcast_shapes(q.shape[:-1], v.shape[:-1]) + (3,)
     if q.ndim == 1:
-        # One rotation for many vectors: matrix products over contiguous rows.
-        m_t = to_matrix(q).T
-        rows = v.reshape(-1, 3)
-        out = np.empty(rows.shape)
-        # With R finite and orthogonal, R v is finite exactly when v is (or when v is
-        # so large that R v overflows), so checking each block just written, still in
-        # the cache, replaces a separate pass over v; the warnings of a non-finite v
-        # are silenced, since it is reported as an error.
+        # One rotation for many vectors: matrix products over contiguous rows. With R
+        # finite and orthogonal, R v is finite exactly when v is (or when v is so large
+        # that R v overflows), so checking each block just written, still in the
+        # cache, replaces a separate pass over v; the warnings of a non-finite v are
+        # silenced, since it is reported as an error.
+        m = to_matrix(q)
         with np.errstate(invalid="ignore", over="ignore"):
+            if v.size <= 3 * _BLOCK:
+                out = v @ m.T
+                if not _all_finite(out):
+                    as_vector(v)  # raises, naming `v`, if v is not finite
+                return out
+            m_t = np.ascontiguousarray(m.T)  # BLAS is faster on it than on the view
+            rows = v.reshape(-1, 3)
+            out = np.empty(rows.shape)
             for i in range(0, rows.shape[0], _BLOCK):
                 block = out[i : i + _BLOCK]
                 np.matmul(rows[i : i + _BLOCK], m_t, out=block)
                 if not _all_finite(block):
-                    as_vector(v)  # raises, naming `v`, if v is not finite
+                    as_vector(v)
         return out.reshape(shape)
     # One rotation per vector: R is made block by block and used at once, never stored.
     qrows = np.broadcast_to(q, shape[:-1] + (4,)).reshape(-1, 4)
