@@ -212,3 +212,24 @@ def test_from_matrix_input_not_modified(rng):
     out = qr.from_matrix(m)
     assert_array_equal(m, c)
     assert not np.shares_memory(out, m)
+
+
+def test_blocks_give_the_same_rows_as_single_calls(rng):
+    # Batches larger than a block, with norms from 1e-300 to 1e300 mixed in every block
+    # (some blocks need the rescaling of extreme norms, most do not).
+    n = 20_011
+    q = rng.normal(size=(n, 4)) * np.where(rng.random((n, 1)) < 0.01, 1e-300, 1.0)
+    q[::997] *= 1e300
+    v = rng.normal(size=(n, 3))
+    m = qr.to_matrix(q)
+    w = qr.rotate(q, v)
+    w1 = qr.rotate(q[5], v)
+    x = qr.from_matrix(m)
+    for i in rng.choice(n, size=60, replace=False):
+        assert_array_equal(m[i], qr.to_matrix(q[i]))
+        # (A single q and v go through the matrix product of the one-rotation path,
+        # which may round differently in the last bit: compare with a batch of one.)
+        assert_array_equal(w[i], qr.rotate(q[i : i + 1], v[i : i + 1])[0])
+        assert_allclose(w[i], qr.rotate(q[i], v[i]), rtol=0, atol=1e-15)
+        assert_allclose(w1[i], qr.rotate(q[5], v[i]), rtol=0, atol=1e-15)
+        assert_array_equal(x[i], qr.from_matrix(m[i]))

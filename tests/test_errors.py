@@ -238,3 +238,46 @@ def test_inputs_not_broadcastable():
         qr.multiply(np.ones((2, 4)), np.ones((3, 4)))
     with pytest.raises(ValueError):
         qr.rotate(np.ones((2, 4)), np.ones((3, 3)))
+
+
+# Large batches are processed block by block; errors in a late block still name the
+# argument and the index in the whole batch.
+BIG = 30_000
+
+
+def test_bad_input_in_a_late_block():
+    rng = np.random.default_rng(0)
+    q = rng.normal(size=(BIG, 4))
+    v = rng.normal(size=(BIG, 3))
+    for value in (np.nan, np.inf):
+        w = v.copy()
+        w[BIG - 7, 1] = value
+        with pytest.raises(ValueError, match=r"Expected `v` to be finite"):
+            qr.rotate(q[0], w)  # one rotation for all vectors
+        with pytest.raises(ValueError, match=r"Expected `v` to be finite"):
+            qr.rotate(q, w)  # one rotation per vector
+    z = q.copy()
+    z[25_001] = 0.0
+    for f in (qr.to_matrix, lambda x: qr.rotate(x, v)):
+        with pytest.raises(ValueError, match=r"`q`.*zero quaternion at index \(25001,\)"):
+            f(z)
+    m = qr.to_matrix(q)
+    bad = m.copy()
+    bad[20_000, 1, 1] += 1e-3
+    with pytest.raises(ValueError, match=r"`matrix`.*not orthogonal at index \(20000,\)"):
+        qr.from_matrix(bad)
+    bad = m.copy()
+    bad[BIG - 1] *= -1
+    with pytest.raises(ValueError, match=r"`matrix`.*determinant.*at index \(29999,\)"):
+        qr.from_matrix(bad)
+
+
+def test_huge_vectors_are_not_an_error():
+    # A finite v whose rotation overflows is not reported as non-finite input.
+    q = [np.cos(0.3), np.sin(0.3), 0, 0]
+    v = np.full((BIG, 3), 1.7e308)
+    with np.errstate(over="ignore"):
+        w = qr.rotate(q, v)
+    assert np.isinf(w).any()
+    assert_finite = np.isfinite(qr.rotate(q, v[:, :1].repeat(3, 1) * 0.5)).all()
+    assert assert_finite

@@ -26,6 +26,9 @@ __all__ = ["from_matrix", "rotate", "to_matrix"]
 # within a block every operation is one vectorised numpy call. Blocks change the
 # speed only: each row is computed with the same operations in the same order.
 _BLOCK = 4096
+# Rows of vectors per matrix product when one rotation turns many vectors (fewer
+# temporaries, so a larger block; measured best on the development machine).
+_VECTOR_BLOCK = 8192
 
 
 def _components(rows: np.ndarray) -> np.ndarray:
@@ -162,7 +165,7 @@ def rotate(q, v) -> np.ndarray:
         # silenced, since it is reported as an error.
         m = to_matrix(q)
         with np.errstate(invalid="ignore", over="ignore"):
-            if v.size <= 3 * _BLOCK:
+            if v.size <= 3 * _VECTOR_BLOCK:
                 out = v @ m.T
                 if not _all_finite(out):
                     as_vector(v)  # raises, naming `v`, if v is not finite
@@ -170,10 +173,11 @@ def rotate(q, v) -> np.ndarray:
             m_t = np.ascontiguousarray(m.T)  # BLAS is faster on it than on the view
             rows = v.reshape(-1, 3)
             out = np.empty(rows.shape)
-            for i in range(0, rows.shape[0], _BLOCK):
-                block = out[i : i + _BLOCK]
-                np.matmul(rows[i : i + _BLOCK], m_t, out=block)
-                if not _all_finite(block):
+            for i in range(0, rows.shape[0], _VECTOR_BLOCK):
+                block = out[i : i + _VECTOR_BLOCK]
+                np.matmul(rows[i : i + _VECTOR_BLOCK], m_t, out=block)
+                # _all_finite without its errstate, which is already set here.
+                if not np.isfinite(np.add.reduce(block, axis=None)) and not _all_finite(block):
                     as_vector(v)
         return out.reshape(shape)
     # One rotation per vector: R is made block by block and used at once, never stored.
