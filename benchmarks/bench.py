@@ -4,10 +4,12 @@ A benchmark, not a test: it prints a table and never asserts a time. Run it with
 ``make bench`` (or ``.venv/bin/python benchmarks/bench.py --sizes 1000 100000``).
 
 Every time is the best of several repeats (``timeit``), each repeat running the call
-enough times to last at least 0.2 s; the best is the run least disturbed by the
+enough times to last at least 0.1 s; the best is the run least disturbed by the
 rest of the machine. quatrot's time always includes its input checks (shapes,
 finiteness, zero quaternions, orthogonality of matrices): they are part of every
-public call. scipy's is given two ways, because a program that keeps its rotations
+public call (scipy checks less: for instance its ``from_matrix`` accepts any matrix
+of positive determinant and finds the nearest rotation, without an orthogonality
+check). scipy's is given two ways, because a program that keeps its rotations
 as scipy objects pays less than one that keeps arrays:
 
 - "scipy objects": the ``Rotation`` (or ``Slerp``) objects are built beforehand, and
@@ -35,7 +37,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 import quatrot as qr
 
-MIN_SECONDS = 0.2
+MIN_SECONDS = 0.1
 
 
 def best_time(f, repeat: int) -> float:
