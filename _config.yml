@@ -81,6 +81,9 @@ sphinx:
     html_static_path:
       - book/_static
     mathjax_path: mathjax/tex-chtml.js
+    # The download button saves the notebook as a file rather than opening it.
+    html_js_files:
+      - download-notebook.js
     # Without MathJax's "noundefined" package a misspelt macro is a visible TeX
     # error (merror) that the browser tests catch, not quietly red text.
     mathjax3_config:

@@ -25,7 +25,9 @@ from booksite import CHROMIUM, CHROMIUM_ARGS, HTML, NAVIGATION_TIMEOUT_MS, SCREE
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
     extensions_map: ClassVar[dict[str, str]] = {
         **http.server.SimpleHTTPRequestHandler.extensions_map,
-        ".ipynb": "application/x-ipynb+json",
+        # As many web servers do: a browser then shows the notebook as text unless the
+        # link asks for a download, which the tests check that it does.
+        ".ipynb": "application/json",
         ".js": "text/javascript",
         ".woff": "font/woff",
     }
@@ -259,4 +261,51 @@ def search_page(browser, site_url):
         return pages
 
     yield _search
+    context.close()
+
+
+@pytest.fixture(scope="session")
+def download_notebook(browser, site_url):
+    """``download_notebook(page)``: click the page's notebook download button as a reader
+    would; return the link, the file name the browser saved it under and its bytes."""
+    context = browser.new_context(accept_downloads=True)
+    host = urllib.parse.urlsplit(site_url).netloc
+    context.route(
+        "**/*",
+        lambda r: (
+            r.continue_() if urllib.parse.urlsplit(r.request.url).netloc == host else r.abort()
+        ),
+    )
+
+    def _download(page: str):
+        tab = context.new_page()
+        tab.goto(urllib.parse.urljoin(site_url, f"{page}.html"), timeout=NAVIGATION_TIMEOUT_MS)
+        button = tab.locator("a.btn-download-source-button, a.btn-download-notebook-button")
+        if button.count() == 0:
+            tab.close()
+            return None, None, None
+        link = button.first
+        href = link.evaluate("a => a.href")
+        if not urllib.parse.urlsplit(href).path.endswith(".ipynb"):
+            tab.close()
+            return href, None, None
+        # Open the header's download menu, then choose the notebook in it.
+        menu = link.locator("xpath=ancestor::div[contains(@class, 'dropdown-download-buttons')]")
+        menu.locator("button.dropdown-toggle").click(timeout=10_000)
+        from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+        try:
+            # A bound on the wait for the browser's download event, not a speed check.
+            with tab.expect_download(timeout=20_000) as info:
+                link.click(timeout=10_000)
+        except PlaywrightTimeout:
+            tab.close()
+            return href, None, None
+        download = info.value
+        body = Path(download.path()).read_bytes()
+        name = download.suggested_filename
+        tab.close()
+        return href, name, body
+
+    yield _download
     context.close()

@@ -255,33 +255,25 @@ def test_search_finds_the_chapter_that_introduces_a_term(search_page, query):
     )
 
 
-def _download_link(v):
-    for link in v.links:
-        if "btn-download-source-button" in link["cls"] or link["raw"].endswith(".ipynb"):
-            if "/_sources/" in link["href"]:
-                return link["href"]
-    return None
-
-
 @pytest.mark.parametrize("page", NOTEBOOK_PAGES)
-def test_notebook_download_is_the_verified_notebook(visit, page):
-    v = built(visit, page)
-    href = _download_link(v)
-    assert href, f"{page}: no download link to its notebook"
-    name = page.rsplit("/", 1)[-1]
-    assert href.endswith(f"/{name}.ipynb"), f"{page}: the download link is {href}, not {name}.ipynb"
-    with urllib.request.urlopen(href) as r:
-        body = r.read().decode("utf-8")
-    nb = nbformat.reads(body, as_version=4)
+def test_notebook_download_is_the_verified_notebook(visit, download_notebook, page):
+    built(visit, page)
+    href, filename, body = download_notebook(page)
+    assert href, f"{page}: no download button for its notebook"
+    name = page.rsplit("/", 1)[-1] + ".ipynb"
+    assert href.endswith(f"/{name}"), f"{page}: the download button links to {href}, not {name}"
+    assert filename, f"{page}: clicking the download button ({href}) saved no file"
+    assert filename == name, f"{page}: the download button ({href}) saves {filename!r}, not {name}"
     try:
+        nb = nbformat.reads(body.decode("utf-8"), as_version=4)
         nbformat.validate(nb)
-    except nbformat.ValidationError as e:
-        pytest.fail(f"{page}: downloaded notebook is not valid: {e.message[:300]}", pytrace=False)
+    except (ValueError, nbformat.ValidationError) as e:
+        pytest.fail(f"{page}: downloaded {name} is not a valid notebook: {e!s:.300}", pytrace=False)
     code = [c for c in nb.cells if c.cell_type == "code"]
-    assert any(c.outputs for c in code), f"{page}: downloaded notebook has no outputs"
+    assert any(c.outputs for c in code), f"{page}: downloaded {name} has no outputs"
     source = SOURCE / f"{page}.ipynb"
     assert json.loads(body) == json.loads(source.read_text(encoding="utf-8")), (
-        f"{page}: the download differs from {source} (stale build?)"
+        f"{page}: the downloaded {name} differs from {source} (a stale build?)"
     )
 
 
