@@ -276,8 +276,6 @@ def test_huge_vectors_are_not_an_error():
     # A finite v whose rotation overflows is not reported as non-finite input.
     q = [np.cos(0.3), np.sin(0.3), 0, 0]
     v = np.full((BIG, 3), 1.7e308)
-    with np.errstate(over="ignore"):
-        w = qr.rotate(q, v)
-    assert np.isinf(w).any()
-    assert_finite = np.isfinite(qr.rotate(q, v[:, :1].repeat(3, 1) * 0.5)).all()
-    assert assert_finite
+    w = qr.rotate(q, v)  # z' = (sin 0.6 + cos 0.6) 1.7e308 overflows
+    assert np.isinf(w[:, 2]).all() and np.isfinite(w[:, :2]).all()
+    assert np.isfinite(qr.rotate(q, v / 2)).all()
