@@ -156,9 +156,17 @@ def unit_vector(polar, azimuth) -> sp.Matrix:
 
 
 def from_axis_angle(axis: sp.Matrix, angle) -> sp.Matrix:
-    """``[cos(θ/2), sin(θ/2) u]`` for a unit axis ``u`` (not normalised here)."""
+    """``[cos(θ/2), sin(θ/2) u]`` for a unit axis ``u`` (not normalised here).
+
+    The angle is made a sympy number first, so that a Python ``90`` halves to the
+    exact ``45``, not the float ``45.0``.
+
+    >>> from_axis_angle(vector(0, 0, 1), 90).T
+    Matrix([[cos(45), 0, 0, sin(45)]])
+    """
     u = _check(axis, 3, "axis")
-    return sp.Matrix([sp.cos(angle / 2), *(sp.sin(angle / 2) * u)])
+    half = sp.sympify(angle) / 2
+    return sp.Matrix([sp.cos(half), *(sp.sin(half) * u)])
 
 
 def assert_identity(lhs, rhs, what: str = "identity") -> None:
