@@ -46,7 +46,7 @@ def _scaled_components(rows: np.ndarray, q: np.ndarray, name: str):
     # an overflow here (huge q) is expected and handled by the rescaling below.
     with np.errstate(over="ignore"):
         sq = (a * a + c * c) + (b * b + d * d)
-    if not ((sq >= _TINY) & (sq <= _HUGE)).all():
+    if not (sq.min() >= _TINY and sq.max() <= _HUGE):
         qs, sq, _ = scaled(rows)
         if (sq == 0).any():
             require_nonzero(np.einsum("...i,...i->...", q, q), name)
@@ -61,18 +61,19 @@ def _matrix_rows(a, b, c, d, sq) -> np.ndarray:
     s = 2.0 / sq
     sb, sc, sd = s * b, s * c, s * d
     ab, ac, ad = a * sb, a * sc, a * sd
-    bb, bc, bd = b * sb, b * sc, b * sd
-    cc, cd, dd = c * sc, c * sd, d * sd
+    bc, bd, cd = b * sc, b * sd, c * sd
     m = np.empty((9, a.shape[0]))
-    np.subtract(1.0, cc + dd, out=m[0])
     np.subtract(bc, ad, out=m[1])
     np.add(bd, ac, out=m[2])
     np.add(bc, ad, out=m[3])
-    np.subtract(1.0, bb + dd, out=m[4])
     np.subtract(cd, ab, out=m[5])
     np.subtract(bd, ac, out=m[6])
     np.add(cd, ab, out=m[7])
-    np.subtract(1.0, bb + cc, out=m[8])
+    # The squares last, in place of sb, sc, sd: fewer temporaries.
+    bb, cc, dd = np.multiply(b, sb, out=sb), np.multiply(c, sc, out=sc), np.multiply(d, sd, out=sd)
+    np.subtract(1.0, np.add(cc, dd, out=m[0]), out=m[0])
+    np.subtract(1.0, np.add(bb, dd, out=m[4]), out=m[4])
+    np.subtract(1.0, np.add(bb, cc, out=m[8]), out=m[8])
     return m
 
 
