@@ -251,28 +251,8 @@ def _quaternion_rows(entries: np.ndarray, r: np.ndarray, atol: float) -> np.ndar
     ``r`` is the whole argument, used only for the error message of a non-rotation.
     """
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
-    # The checks of _check_rotation, with the same formulas; on a failure it is run
-    # on the whole argument to report the index and the error.
-    c0, c1, c2 = (r00, r10, r20), (r01, r11, r21), (r02, r12, r22)
-
-    def dot(x, y):
-        return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
-
-    err = np.maximum.reduce(
-        [
-            np.abs(dot(c0, c0) - 1.0),
-            np.abs(dot(c1, c1) - 1.0),
-            np.abs(dot(c2, c2) - 1.0),
-            np.abs(dot(c0, c1)),
-            np.abs(dot(c0, c2)),
-            np.abs(dot(c1, c2)),
-        ]
-    )
-    det = (
-        r00 * (r11 * r22 - r21 * r12)
-        - r10 * (r01 * r22 - r21 * r02)
-        + r20 * (r01 * r12 - r11 * r02)
-    )
+    # On a failure the check is run on the whole argument, to report the index.
+    err, det = _rotation_defects(entries)
     if (err > atol).any() or (det <= 0).any():
         _check_rotation(r, atol)
 
@@ -310,12 +290,13 @@ def _as_tolerance(atol) -> float:
     return value
 
 
-def _check_rotation(r: np.ndarray, atol: float) -> None:
-    # RᵀR − I entry by entry, written out for speed on large batches.
-    c0, c1, c2 = r[..., :, 0], r[..., :, 1], r[..., :, 2]
+def _rotation_defects(entries) -> tuple[np.ndarray, np.ndarray]:
+    """``max |RᵀR − I|`` and ``det R`` from the nine entries R00, R01, …, R22."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
+    c0, c1, c2 = (r00, r10, r20), (r01, r11, r21), (r02, r12, r22)
 
     def dot(x, y):
-        return x[..., 0] * y[..., 0] + x[..., 1] * y[..., 1] + x[..., 2] * y[..., 2]
+        return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
 
     err = np.maximum.reduce(
         [
@@ -327,6 +308,17 @@ def _check_rotation(r: np.ndarray, atol: float) -> None:
             np.abs(dot(c1, c2)),
         ]
     )
+    det = (
+        r00 * (r11 * r22 - r21 * r12)
+        - r10 * (r01 * r22 - r21 * r02)
+        + r20 * (r01 * r12 - r11 * r02)
+    )
+    return err, det
+
+
+def _check_rotation(r: np.ndarray, atol: float) -> None:
+    """Raise, naming the first offending index, unless every matrix is a rotation."""
+    err, det = _rotation_defects([r[..., i, j] for i in range(3) for j in range(3)])
     bad = err > atol
     if bad.any():
         at = index_text(bad)
@@ -334,12 +326,6 @@ def _check_rotation(r: np.ndarray, atol: float) -> None:
             f"Expected `matrix` to be a rotation matrix: it is not orthogonal{at} "
             f"(max |RᵀR − I| = {float(np.max(err)):.3g} > atol = {atol:g})"
         )
-    # det R = c0 · (c1 × c2)
-    det = (
-        c0[..., 0] * (c1[..., 1] * c2[..., 2] - c1[..., 2] * c2[..., 1])
-        - c0[..., 1] * (c1[..., 0] * c2[..., 2] - c1[..., 2] * c2[..., 0])
-        + c0[..., 2] * (c1[..., 0] * c2[..., 1] - c1[..., 1] * c2[..., 0])
-    )
     bad = det <= 0
     if bad.any():
         at = index_text(bad)
