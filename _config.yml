@@ -51,6 +51,8 @@ launch_buttons:
   colab_url: https://colab.research.google.com
 
 html:
+  # Without an icon, every browser asks the server for /favicon.ico and gets a 404.
+  favicon: book/_static/favicon.svg
   use_repository_button: true
   use_issues_button: false
   use_edit_page_button: false

@@ -19,8 +19,14 @@ TOC = Path(os.environ.get("BOOK_TOC", ROOT / "_toc.yml"))
 CONFIG = SOURCE / "_config.yml"
 SCREENSHOTS = Path(os.environ.get("BOOK_SCREENSHOTS", ROOT / "_build" / "screenshots"))
 CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking"]
-# Chromium's own start-up requests (none with the flags above) are not the site's.
+# No host but 127.0.0.1 resolves: a request to any other host fails at once, without
+# leaving the machine, and the tests record it from the page's request events.
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1",
+]
 NAVIGATION_TIMEOUT_MS = 60_000
 
 

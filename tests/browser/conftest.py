@@ -73,6 +73,7 @@ class PageVisit:
     page: str
     url: str
     status: int | None = None
+    load_error: str = ""
     console_errors: list[str] = field(default_factory=list)
     failed_requests: list[str] = field(default_factory=list)
     foreign_requests: list[str] = field(default_factory=list)
@@ -94,6 +95,10 @@ async () => {
     await MathJax.startup.promise;
     out.mathjax = true;
   }
+  // Everything the page shows has arrived: web fonts (MathJax's among them) and images.
+  await document.fonts.ready;
+  await Promise.all([...document.images].filter((i) => !i.complete).map(
+    (i) => new Promise((done) => { i.onload = i.onerror = done; })));
   const article = document.querySelector('article') || document.body;
   const math = [...article.querySelectorAll('.math')];
   const source = (el) => el.textContent.trim().slice(0, 120);
@@ -166,23 +171,11 @@ def visit(browser, site_url):
     cache: dict[str, PageVisit] = {}
     context = browser.new_context(viewport={"width": 1280, "height": 900}, locale="zh-CN")
 
-    def route(r):
-        url = urllib.parse.urlsplit(r.request.url)
-        if url.scheme in ("http", "https", "ws", "wss") and url.netloc != host:
-            current.foreign_requests.append(r.request.url)
-            r.abort("blockedbyclient")
-        else:
-            r.continue_()
-
-    context.route("**/*", route)
-    current = None
-
     def _visit(page: str) -> PageVisit:
-        nonlocal current
         if page in cache:
             return cache[page]
         url = urllib.parse.urljoin(site_url, f"{page}.html")
-        current = v = PageVisit(page=page, url=url)
+        v = PageVisit(page=page, url=url)
         tab = context.new_page()
         tab.on(
             "console",
@@ -195,6 +188,14 @@ def visit(browser, site_url):
         )
         tab.on("pageerror", lambda e: v.console_errors.append(f"uncaught: {e}"))
         tab.on(
+            "request",
+            lambda r: (
+                urllib.parse.urlsplit(r.url).scheme in ("http", "https", "ws", "wss")
+                and urllib.parse.urlsplit(r.url).netloc != host
+                and v.foreign_requests.append(r.url)
+            ),
+        )
+        tab.on(
             "requestfailed",
             lambda r: (
                 r.url not in v.foreign_requests
@@ -205,16 +206,20 @@ def visit(browser, site_url):
             "response",
             lambda r: r.status >= 400 and v.failed_requests.append(f"{r.url}: HTTP {r.status}"),
         )
-        response = tab.goto(url, wait_until="load", timeout=NAVIGATION_TIMEOUT_MS)
-        v.status = response.status if response else None
-        if v.status == 200:
-            data = tab.evaluate(_COLLECT)
-            tab.wait_for_load_state("networkidle", timeout=NAVIGATION_TIMEOUT_MS)
-            v.mathjax, v.math, v.images = data["mathjax"], data["math"], data["images"]
-            v.links, v.ids, v.proofs = data["links"], set(data["ids"]), data["proofs"]
-            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-            v.screenshot = screenshot_path(page)
-            tab.screenshot(path=str(v.screenshot), full_page=True)
+        from playwright.sync_api import Error as PlaywrightError
+
+        try:
+            response = tab.goto(url, wait_until="load", timeout=NAVIGATION_TIMEOUT_MS)
+            v.status = response.status if response else None
+            if v.status == 200:
+                data = tab.evaluate(_COLLECT)
+                v.mathjax, v.math, v.images = data["mathjax"], data["math"], data["images"]
+                v.links, v.ids, v.proofs = data["links"], set(data["ids"]), data["proofs"]
+                SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+                v.screenshot = screenshot_path(page)
+                tab.screenshot(path=str(v.screenshot), full_page=True)
+        except PlaywrightError as e:
+            v.load_error = str(e).splitlines()[0]
         tab.close()
         cache[page] = v
         return v
@@ -227,13 +232,6 @@ def visit(browser, site_url):
 def search_page(browser, site_url):
     """``search_page(query)``: the result pages of the site's own search, in order."""
     context = browser.new_context(locale="zh-CN")
-    host = urllib.parse.urlsplit(site_url).netloc
-    context.route(
-        "**/*",
-        lambda r: (
-            r.continue_() if urllib.parse.urlsplit(r.request.url).netloc == host else r.abort()
-        ),
-    )
 
     def _search(query: str) -> list[str]:
         tab = context.new_page()
@@ -269,13 +267,6 @@ def download_notebook(browser, site_url):
     """``download_notebook(page)``: click the page's notebook download button as a reader
     would; return the link, the file name the browser saved it under and its bytes."""
     context = browser.new_context(accept_downloads=True)
-    host = urllib.parse.urlsplit(site_url).netloc
-    context.route(
-        "**/*",
-        lambda r: (
-            r.continue_() if urllib.parse.urlsplit(r.request.url).netloc == host else r.abort()
-        ),
-    )
 
     def _download(page: str):
         tab = context.new_page()

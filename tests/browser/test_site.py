@@ -78,6 +78,7 @@ GENERATED_PAGES = ["search", "genindex"]
 
 def built(visit, page):
     v = visit(page)
+    assert not v.load_error, f"{page}: the browser could not load it: {v.load_error}"
     assert v.status == 200, f"{page}: not built (HTTP {v.status} for {v.url})"
     return v
 
