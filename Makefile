@@ -28,6 +28,8 @@ help:
 	@echo "make book       build the site into $(HTML) (strict: any warning fails)"
 	@echo "make test       lint, unit/property tests, nbval over every notebook, strict build, browser tests"
 	@echo "make notebooks  re-execute every notebook in place (before committing a notebook)"
+	@echo "make browser    headless Chromium over the built site (screenshots in _build/screenshots)"
+	@echo "make mathjax    fetch the site's own MathJax into book/_static/mathjax (make book does)"
 	@echo "make serve      serve $(HTML) on http://127.0.0.1:8000"
 	@echo "make lab        open the notebooks in JupyterLab with the project's kernel"
 	@echo "make bench      time quatrot against scipy (a benchmark, not a test)"
