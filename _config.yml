@@ -37,18 +37,21 @@ parse:
     - deflist
     - substitution
 
-# The one place of the repository's address: the repository button, the launch
-# buttons (Binder, Colab) and their notebook paths are built from it.
+# The one place of the repository's address: the repository button, the Binder
+# launch button and its notebook paths are built from it.
 # TODO(owner): replace with the real public repository before publishing.
 repository:
   url: https://github.com/quatrot/quaternion-book
   path_to_book: ""
   branch: main
 
+# Binder builds the environment from requirements.txt, which installs quatrot, so
+# every cell runs there. Colab is left out on purpose: it would open a notebook
+# whose first cell fails on `import quatrot`, since Colab installs nothing from the
+# repository.
 launch_buttons:
   notebook_interface: jupyterlab
   binderhub_url: https://mybinder.org
-  colab_url: https://colab.research.google.com
 
 html:
   # Without an icon, every browser asks the server for /favicon.ico and gets a 404.

@@ -286,10 +286,14 @@ def test_launch_buttons_and_repository_link(visit, page):
     owner_repo = urllib.parse.urlsplit(repo).path.strip("/")
     branch = config["repository"].get("branch", "master")
     hrefs = {link["href"] for link in v.links}
+    launch = config.get("launch_buttons", {})
     expected = {
         "repository": repo,
         "Binder": f"https://mybinder.org/v2/gh/{owner_repo}/{branch}?urlpath=lab/tree/{page}.ipynb",
-        "Colab": f"https://colab.research.google.com/github/{owner_repo}/blob/{branch}/{page}.ipynb",
     }
     missing = [f"{name}: {url}" for name, url in expected.items() if url not in hrefs]
     assert not missing, f"{page}: missing links{listing(missing)}"
+    # Colab cannot import quatrot, so the book offers no Colab button (see _config.yml).
+    assert "colab_url" not in launch, "_config.yml configures Colab, whose kernel lacks quatrot"
+    colab = sorted(h for h in hrefs if "colab.research.google.com" in h)
+    assert not colab, f"{page}: a Colab link, which cannot run the chapter{listing(colab)}"
