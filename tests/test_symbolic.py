@@ -166,3 +166,18 @@ def test_assert_identity():
 def test_wrong_shapes(f, args, name):
     with pytest.raises(ValueError, match=rf"Expected `{name}` to be a \d×1 sympy Matrix"):
         f(*args)
+
+
+def test_vanishes_proves_trigonometric_identities_and_rejects_non_identities():
+    t, h = sp.symbols("theta h", real=True)
+    phi, lam = sp.symbols("phi lambda", real=True)
+    u = qs.unit_vector(phi, lam)
+    assert qs.vanishes(sp.sin(2 * h) - 2 * sp.sin(h) * sp.cos(h), [h])
+    assert qs.vanishes(qs.dot(u, u) - 1, [phi, lam])
+    # Rodrigues' matrix is orthogonal for a general unit axis.
+    rod = sp.cos(t) * sp.eye(3) + (1 - sp.cos(t)) * u * u.T + sp.sin(t) * qs.skew(u)
+    assert qs.vanishes(rod.T * rod - sp.eye(3), [t, phi, lam])
+    # Non-identities are reported as such, entry by entry.
+    assert not qs.vanishes(sp.sin(t) - sp.cos(t), [t])
+    assert not qs.vanishes(sp.Matrix([0, sp.sin(t) ** 2]), [t])
+    assert not qs.vanishes(rod - rod.T, [t, phi, lam])

@@ -37,6 +37,7 @@ __all__ = [
     "scalar_part",
     "skew",
     "unit_vector",
+    "vanishes",
     "vector",
     "vector_part",
 ]
@@ -167,6 +168,38 @@ def from_axis_angle(axis: sp.Matrix, angle) -> sp.Matrix:
     u = _check(axis, 3, "axis")
     half = sp.sympify(angle) / 2
     return sp.Matrix([sp.cos(half), *(sp.sin(half) * u)])
+
+
+def vanishes(expr, angles) -> bool:
+    """True if every entry of ``expr`` is identically 0 as a function of ``angles``.
+
+    Each ``sin a`` and ``cos a`` (after expanding multiple angles) becomes a
+    symbol ``s_a``, ``c_a``; the numerator of each entry is divided by the
+    polynomials ``s_a² + c_a² − 1``, and a zero remainder proves the entry zero
+    for all angles. Exact, and much faster than ``simplify`` on the long
+    trigonometric expressions of a general unit axis; ``False`` means the entry
+    is not zero for some angles (for polynomials in sines and cosines of the
+    angles, which is what the book's derivations produce).
+
+    >>> t, h = sp.symbols("theta h", real=True)
+    >>> vanishes(sp.sin(2 * h) - 2 * sp.sin(h) * sp.cos(h), [h])
+    True
+    >>> vanishes(sp.Matrix([sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1, sp.sin(t) - sp.cos(t)]), [t])
+    False
+    """
+    angles = list(angles)
+    sin = {a: sp.Dummy(f"s_{a}") for a in angles}
+    cos = {a: sp.Dummy(f"c_{a}") for a in angles}
+    pythagoras = [sin[a] ** 2 + cos[a] ** 2 - 1 for a in angles]
+    to_symbols = {sp.sin(a): sin[a] for a in angles} | {sp.cos(a): cos[a] for a in angles}
+    entries = sp.Matrix(expr) if isinstance(expr, sp.MatrixBase) else [sp.sympify(expr)]
+    for entry in entries:
+        numerator = sp.expand(sp.numer(sp.together(sp.expand_trig(entry).subs(to_symbols))))
+        if numerator == 0:
+            continue
+        if sp.reduced(numerator, pythagoras, *sin.values(), *cos.values())[1] != 0:
+            return False
+    return True
 
 
 def assert_identity(lhs, rhs, what: str = "identity") -> None:
