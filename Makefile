@@ -96,7 +96,8 @@ test: lint unit nbval strict-book browser
 
 notebooks: $(STAMP)
 	$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
-		--ExecutePreprocessor.kernel_name=python3 --ExecutePreprocessor.timeout=600 $(NB)$(if $(NB),,$(NOTEBOOKS))
+		--ExecutePreprocessor.kernel_name=python3 --ExecutePreprocessor.timeout=600 \
+		--ExecutePreprocessor.record_timing=False $(NB)$(if $(NB),,$(NOTEBOOKS))
 
 serve:
 	@test -f $(HTML)/index.html || { echo "no site yet: run 'make book' first"; exit 1; }
