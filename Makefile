@@ -55,7 +55,7 @@ venv-rebuild:
 venv: $(STAMP)
 
 $(MATHJAX):
-	@command -v npm >/dev/null || { echo "npm is needed to fetch MathJax: apt-get install npm"; exit 1; }
+	@tools/system-deps.sh npm
 	rm -rf $(MATHJAX_DIR) $(MATHJAX_DIR).tmp
 	mkdir -p $(MATHJAX_DIR).tmp
 	cd $(MATHJAX_DIR).tmp && npm pack --silent mathjax@$(MATHJAX_VERSION) >/dev/null
@@ -87,9 +87,10 @@ nbval: $(STAMP)
 
 strict-book: book
 
-# Headless Chromium (Debian's /usr/bin/chromium, installed by .ci/run) over the
-# site that `make book` built in $(HTML); screenshots go to _build/screenshots/.
+# Headless Chromium (Debian's /usr/bin/chromium, installed here when missing) over
+# the site that `make book` built in $(HTML); screenshots go to _build/screenshots/.
 browser: $(STAMP)
+	@tools/system-deps.sh chromium fonts-noto-cjk
 	$(BIN)/python -m pytest tests/browser -m browser
 
 test: lint unit nbval strict-book browser
