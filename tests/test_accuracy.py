@@ -59,6 +59,17 @@ def test_to_axis_angle_tiny_angles_keep_relative_precision():
     assert np.all(naive[thetas < 1e-8] == 0.0)
 
 
+def test_to_axis_angle_subnormal_vector_part_keeps_precision():
+    # a is normal, ‖v‖ is subnormal: neither the axis nor the (normal) angle may lose digits.
+    q = np.array([1e-140, 1e-322, 0.0, 3.5e-323])
+    axis, angle = qr.to_axis_angle(q)
+    a, b, c, d = _mp(q)
+    s = mp.sqrt(b * b + c * c + d * d)
+    exact = 2 * mp.atan2(s, a)
+    assert abs(angle - exact) <= 2 * EPS * exact, (angle, exact)
+    assert_allclose(axis, [float(x / s) for x in (b, c, d)], rtol=0, atol=2 * EPS)
+
+
 def test_to_axis_angle_near_half_turn():
     eps = 10.0 ** -np.arange(1.0, 301.0)  # π − θ = 2 eps
     u = _axes(len(eps), 2)

@@ -233,11 +233,68 @@ def test_complex_matrix_bad_input():
         qr.complex_matrix("abc")
 
 
-def test_inputs_not_broadcastable():
-    with pytest.raises(ValueError):
-        qr.multiply(np.ones((2, 4)), np.ones((3, 4)))
-    with pytest.raises(ValueError):
-        qr.rotate(np.ones((2, 4)), np.ones((3, 3)))
+@pytest.mark.parametrize(
+    ("f", "args", "names"),
+    [
+        (qr.multiply, (np.ones((2, 4)), np.ones((3, 4))), ("p", "q")),
+        (qr.rotate, (np.ones((2, 4)), np.ones((3, 3))), ("q", "v")),
+        (qr.from_axis_angle, (np.ones((2, 3)), np.ones(3)), ("axis", "angle")),
+        (qr.rodrigues, (np.ones((2, 3)), np.ones((3, 3)), 1.0), ("v", "axis")),
+        (qr.slerp, (np.ones((2, 4)), np.ones((3, 4)), 0.5), ("q0", "q1")),
+        (qr.slerp, (np.ones((2, 4)), np.ones(4), np.ones(3)), ("q0", "t")),
+        (qr.rotate2d_matrix, (np.ones((2, 2)), np.ones(3)), ("v", "angle")),
+        (qr.rotate2d_complex, (np.ones((2, 2)), np.ones(3)), ("v", "angle")),
+        (qr.rotate2d_exp, (np.ones((2, 2)), np.ones(3)), ("v", "angle")),
+    ],
+)
+def test_inputs_not_broadcastable(f, args, names):
+    # The message names the arguments whose leading shapes clash, not numpy's "arg 0".
+    with pytest.raises(ValueError, match=r"to broadcast together") as err:
+        f(*args)
+    for name in names:
+        assert f"`{name}`" in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "bad", [[True, False, False, False], ["1", "0", "0", "0"], [10**400, 0, 0, 0]]
+)
+def test_booleans_strings_and_huge_integers_are_not_numbers(bad):
+    # True would become 1.0 and "1" would become 1.0 without a word; 10**400 has no float64.
+    with pytest.raises(ValueError, match=r"Expected `q` to be a real array"):
+        qr.norm(bad)
+
+
+def test_from_matrix_rejects_a_boolean_atol():
+    with pytest.raises(ValueError, match=r"Expected `atol` to be a positive finite number"):
+        qr.from_matrix(np.eye(3), atol=True)
+
+
+def test_zero_next_to_a_tiny_quaternion_is_reported_at_its_own_index():
+    # ‖q‖² of the tiny row underflows to 0: the index must still be that of the zero row.
+    q = [[0.0, 1e-170, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]
+    for f in (qr.to_matrix, qr.inverse, qr.to_axis_angle, lambda q: qr.rotate(q, [1.0, 0, 0])):
+        with pytest.raises(ValueError, match=r"zero quaternion at index \(1,\)"):
+            f(q)
+
+
+def test_inverse_that_overflows_float64_is_an_error():
+    # ‖q‖ = 1e-310 is representable, 1/‖q‖ = 1e310 is not: no silent inf.
+    with pytest.raises(ValueError, match=r"`q` to have an inverse representable in float64"):
+        qr.inverse([1e-310, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"overflows at index \(1,\)"):
+        qr.inverse([[1.0, 0, 0, 0], [0.0, 0.0, 1e-310, 0.0]])
+    np.testing.assert_allclose(qr.inverse([1e-300, 0.0, 0.0, 0.0]), [1e300, 0, 0, 0])
+
+
+def test_matrix_whose_check_overflows_is_not_a_rotation():
+    # RᵀR overflows to inf and inf − inf = nan for such matrices; nan must fail the check.
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # and without a RuntimeWarning on the way
+        for m in (1e200 * np.eye(3), np.array([[1e200, -1e200, 0], [1e200, 1e200, 0], [0, 0, 1]])):
+            with pytest.raises(ValueError, match=r"`matrix` to be a rotation matrix"):
+                qr.from_matrix(m)
 
 
 # Large batches are processed block by block; errors in a late block still name the

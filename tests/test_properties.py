@@ -145,6 +145,15 @@ def test_inverse_of_any_norm(q):
     assert_allclose(qr.inverse(q) * n, qr.conjugate(q) / n, rtol=0, atol=4 * EPS)
 
 
+@given(quaternions(300))
+def test_rotation_of_the_conjugate_and_inverse_is_the_transpose(q):
+    # q* and q⁻¹ undo q: their rotation matrix is to_matrix(q)ᵀ = to_matrix(q)⁻¹.
+    m = qr.to_matrix(q)
+    assert_allclose(qr.to_matrix(qr.conjugate(q)), m.T, rtol=0, atol=8 * EPS)
+    if _n(q) > 1e-300:  # below that, q⁻¹ is not a float64 quaternion
+        assert_allclose(qr.to_matrix(qr.inverse(q)), m.T, rtol=0, atol=8 * EPS)
+
+
 @given(vectors())
 def test_pure(v):
     p = qr.pure(v)

@@ -15,6 +15,7 @@ __all__ = [
     "as_quaternion",
     "as_scalar",
     "as_vector",
+    "broadcast_leading",
     "index_text",
     "require_nonzero",
 ]
@@ -46,13 +47,17 @@ def as_array(x, name: str, trailing: tuple[int, ...], *, finite: bool = True) ->
         # Converting without a dtype first shows a list of complex numbers as complex
         # (and a ragged list fails here, with a message that names the argument).
         arr = np.asarray(x)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise ValueError(f"{expected}: {exc}") from None
     if np.iscomplexobj(arr):
         raise ValueError(f"Expected `{name}` to be real, got a complex array")
+    # Booleans and strings would convert silently (True -> 1.0, "1" -> 1.0): a
+    # caller passing them has made a mistake that a number would hide.
+    if arr.dtype.kind not in "iufO":
+        raise ValueError(f"{expected}, got an array of dtype {arr.dtype}")
     try:
         arr = np.asarray(arr, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise ValueError(f"{expected}: {exc}") from None
     k = len(trailing)
     if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
@@ -62,6 +67,24 @@ def as_array(x, name: str, trailing: tuple[int, ...], *, finite: bool = True) ->
     if finite and not _all_finite(arr):
         raise ValueError(f"Expected `{name}` to be finite, but it contains NaN or infinity")
     return arr
+
+
+def broadcast_leading(**arrays: tuple[np.ndarray, int]) -> tuple[int, ...]:
+    """The broadcast shape of the leading axes of named arrays.
+
+    Each keyword is an argument's name and ``(array, k)``, where the last ``k`` axes
+    of the array are its own (4 for a quaternion: ``k = 1``; a matrix: ``k = 2``;
+    a batch of scalars: ``k = 0``). Shapes that do not broadcast raise a
+    ``ValueError`` naming every argument and its shape.
+    """
+    leading = {name: arr.shape[: arr.ndim - k] for name, (arr, k) in arrays.items()}
+    try:
+        return np.broadcast_shapes(*leading.values())
+    except ValueError:
+        listed = ", ".join(f"`{name}` {shape}" for name, shape in leading.items())
+        raise ValueError(
+            f"Expected the leading shapes of {listed} to broadcast together"
+        ) from None
 
 
 def as_quaternion(q, name: str = "q") -> np.ndarray:

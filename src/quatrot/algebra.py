@@ -9,7 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_quaternion, as_vector, require_nonzero
+from ._validation import (
+    _all_finite,
+    as_quaternion,
+    as_vector,
+    broadcast_leading,
+    index_text,
+    require_nonzero,
+)
 
 __all__ = [
     "conjugate",
@@ -77,7 +84,7 @@ def multiply(p, q) -> np.ndarray:
     q = as_quaternion(q, "q")
     a, b, c, d = np.moveaxis(p, -1, 0)
     e, f, g, h = np.moveaxis(q, -1, 0)
-    shape = np.broadcast_shapes(p.shape, q.shape)
+    shape = (*broadcast_leading(p=(p, 1), q=(q, 1)), 4)
     out = np.empty(shape, dtype=np.float64)
     out[..., 0] = a * e - b * f - c * g - d * h
     out[..., 1] = a * f + b * e + c * h - d * g
@@ -103,7 +110,8 @@ def conjugate(q) -> np.ndarray:
 def norm(q) -> np.ndarray:
     """Norm ``‖q‖ = √(a² + b² + c² + d²) = √(q q*)``.
 
-    Computed without overflow or underflow for any finite input.
+    Computed without intermediate overflow or underflow: the result is exact to
+    rounding unless the norm itself exceeds the largest float64 (about 1.8e308).
 
     Examples
     --------
@@ -121,7 +129,8 @@ def inverse(q) -> np.ndarray:
     Raises
     ------
     ValueError
-        If any quaternion is zero: it has no inverse.
+        If any quaternion is zero (it has no inverse), or so small (‖q‖ below about
+        5.6e-309) that its inverse is not representable in float64.
 
     Examples
     --------
@@ -135,7 +144,13 @@ def inverse(q) -> np.ndarray:
     # other keeps m ‖q'‖² from overflowing when q⁻¹ itself is representable.
     out = conjugate(qs) / sq[..., None]
     if not np.isscalar(m):
-        out /= m[..., None]
+        with np.errstate(over="ignore"):
+            out /= m[..., None]
+        if not _all_finite(out):
+            raise ValueError(
+                "Expected `q` to have an inverse representable in float64: ‖q‖ is so "
+                f"small that 1/‖q‖ overflows{index_text(~np.isfinite(out).all(axis=-1))}"
+            )
     return out
 
 

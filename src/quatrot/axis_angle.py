@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_quaternion, as_scalar, as_vector, require_nonzero
-from .algebra import _TINY, scaled
+from ._validation import as_quaternion, as_scalar, as_vector, broadcast_leading, require_nonzero
+from .algebra import scaled
 
 __all__ = ["from_axis_angle", "rodrigues", "to_axis_angle"]
 
@@ -53,7 +53,7 @@ def from_axis_angle(axis, angle) -> np.ndarray:
     """
     u = _unit_axis(axis)
     half = 0.5 * as_scalar(angle, "angle")
-    shape = np.broadcast_shapes(u.shape[:-1], half.shape) + (4,)
+    shape = (*broadcast_leading(axis=(u, 1), angle=(half, 0)), 4)
     out = np.empty(shape, dtype=np.float64)
     out[..., 0] = np.cos(half)
     out[..., 1:] = np.sin(half)[..., None] * u
@@ -94,20 +94,23 @@ def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
     sign = np.where(q[..., :1] < 0, -1.0, 1.0)
     a = sign[..., 0] * q[..., 0]
     v = sign * q[..., 1:]
-    sq_v = np.einsum("...i,...i->...", v, v)
-    s = np.sqrt(sq_v)
-    small = sq_v < _TINY
-    if small.any():
-        # ‖v‖² underflows for angles below about 1e-145 and would lose the angle's
-        # relative precision (or all of it): such rows are scaled by their largest
-        # component first. Zero rows stay zero.
-        m = np.max(np.abs(v), axis=-1)
-        m = np.where(m > 0, m, 1.0)
-        vs = v / m[..., None]
-        s = np.where(small, m * np.sqrt(np.einsum("...i,...i->...", vs, vs)), s)
-    angle = 2.0 * np.arctan2(s, a)
-    identity = s == 0
-    axis = np.where(identity[..., None], [1.0, 0.0, 0.0], v / np.where(identity, 1.0, s)[..., None])
+    # v = m w with m the largest |component|: ‖w‖ lies in [1, √3], so neither ‖w‖ nor
+    # the axis w/‖w‖ loses precision however small or large v is. tan(θ/2) = m‖w‖/a
+    # gives θ = 2 atan2(‖w‖, a/m); where a/m overflows, θ is below the float64 range
+    # anyway and 2 atan2(m‖w‖, a) gives it as well as it can be represented.
+    m = np.max(np.abs(v), axis=-1)
+    identity = m == 0
+    m = np.where(identity, 1.0, m)
+    w = v / m[..., None]
+    norm_w = np.sqrt(np.einsum("...i,...i->...", w, w))
+    with np.errstate(over="ignore"):
+        ratio = a / m
+    angle = 2.0 * np.where(
+        np.isfinite(ratio), np.arctan2(norm_w, ratio), np.arctan2(m * norm_w, a)
+    )
+    axis = np.where(
+        identity[..., None], [1.0, 0.0, 0.0], w / np.where(identity, 1.0, norm_w)[..., None]
+    )
     return axis, angle
 
 
@@ -136,7 +139,9 @@ def rodrigues(v, axis, angle) -> np.ndarray:
     """
     v = as_vector(v)
     u = _unit_axis(axis)
-    theta = as_scalar(angle, "angle")[..., None]
+    theta = as_scalar(angle, "angle")
+    broadcast_leading(v=(v, 1), axis=(u, 1), angle=(theta, 0))
+    theta = theta[..., None]
     cos, sin = np.cos(theta), np.sin(theta)
     u_dot_v = np.einsum("...i,...i->...", u, v)[..., None]
     return cos * v + (1.0 - cos) * u_dot_v * u + sin * np.cross(u, v)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_quaternion, as_scalar, require_nonzero
+from ._validation import as_quaternion, as_scalar, broadcast_leading, require_nonzero
 from .algebra import scaled
 
 __all__ = ["slerp"]
@@ -50,7 +50,9 @@ def slerp(q0, q1, t) -> np.ndarray:
     """
     p = _unit(as_quaternion(q0, "q0"), "q0")
     q = _unit(as_quaternion(q1, "q1"), "q1")
-    t = as_scalar(t, "t")[..., None]
+    t = as_scalar(t, "t")
+    broadcast_leading(q0=(p, 1), q1=(q, 1), t=(t, 0))
+    t = t[..., None]
     # Shorter arc: q and -q are the same rotation.
     q = np.where(np.einsum("...i,...i->...", p, q)[..., None] < 0, -q, q)
     omega = 2.0 * np.arctan2(

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_array, as_scalar
+from ._validation import as_array, as_scalar, broadcast_leading
 
 __all__ = [
     "complex_matrix",
@@ -84,6 +84,7 @@ def rotate2d_matrix(v, angle) -> np.ndarray:
     """
     v = as_array(v, "v", (2,))
     m = rotation_matrix_2d(angle)
+    broadcast_leading(v=(v, 1), angle=(m, 2))
     return m[..., 0] * v[..., None, 0] + m[..., 1] * v[..., None, 1]
 
 
@@ -98,6 +99,7 @@ def rotate2d_complex(v, angle) -> np.ndarray:
     """
     v = as_array(v, "v", (2,))
     theta = as_scalar(angle, "angle")
+    broadcast_leading(v=(v, 1), angle=(theta, 0))
     w = (np.cos(theta) + 1j * np.sin(theta)) * (v[..., 0] + 1j * v[..., 1])
     return np.stack([w.real, w.imag], axis=-1)
 
@@ -113,5 +115,6 @@ def rotate2d_exp(v, angle) -> np.ndarray:
     """
     v = as_array(v, "v", (2,))
     theta = as_scalar(angle, "angle")
+    broadcast_leading(v=(v, 1), angle=(theta, 0))
     w = np.exp(1j * theta) * (v[..., 0] + 1j * v[..., 1])
     return np.stack([w.real, w.imag], axis=-1)

@@ -13,6 +13,7 @@ from ._validation import (
     as_array,
     as_quaternion,
     as_vector,
+    broadcast_leading,
     index_text,
     require_nonzero,
 )
@@ -49,7 +50,8 @@ def _scaled_components(rows: np.ndarray, q: np.ndarray, name: str):
     if not (sq.min() >= _TINY and sq.max() <= _HUGE):
         qs, sq, _ = scaled(rows)
         if (sq == 0).any():
-            require_nonzero(np.einsum("...i,...i->...", q, q), name)
+            # The largest component, not ‖q‖², which underflows for a tiny q.
+            require_nonzero(np.max(np.abs(q), axis=-1), name)
         a, b, c, d = _components(qs)
     return a, b, c, d, sq
 
@@ -157,7 +159,7 @@ def rotate(q, v) -> np.ndarray:
     """
     q = as_quaternion(q)
     v = as_array(v, "v", (3,), finite=False)  # checked below, block by block
-    shape = np.broadcast_shapes(q.shape[:-1], v.shape[:-1]) + (3,)
+    shape = (*broadcast_leading(q=(q, 1), v=(v, 1)), 3)
     if q.ndim == 1:
         # One rotation for many vectors: matrix products over contiguous rows. With R
         # finite and orthogonal, R v is finite exactly when v is (or when v is so large
@@ -204,10 +206,11 @@ def from_matrix(matrix, *, atol: float = 1e-6) -> np.ndarray:
 
     The four quantities ``1 + tr R``, ``1 + 2R₀₀ − tr R``, ``1 + 2R₁₁ − tr R`` and
     ``1 + 2R₂₂ − tr R`` are ``4a², 4b², 4c², 4d²``. The largest of them (at least
-    1) is used as the pivot, and the other components follow from sums and
-    differences of off-diagonal entries divided by it (Shepperd 1978; Markley
-    2008). Unlike the trace-only formula, this is accurate to float64 precision
-    for every rotation, including rotations by 180°, where ``a = 0``.
+    1) is the pivot ``4x²``: with sums and differences of off-diagonal entries,
+    which are ``4x`` times the other components, it gives the vector ``4x q``,
+    which is normalised (Shepperd 1978; Markley 2008). Unlike the trace-only
+    formula, this is accurate to float64 precision for every rotation, including
+    rotations by 180°, where ``a = 0``.
 
     Parameters
     ----------
@@ -253,7 +256,8 @@ def _quaternion_rows(entries: np.ndarray, r: np.ndarray, atol: float) -> np.ndar
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
     # On a failure the check is run on the whole argument, to report the index.
     err, det = _rotation_defects(entries)
-    if (err > atol).any() or (det <= 0).any():
+    # Written so that a NaN (an overflow in a matrix far from a rotation) fails too.
+    if not ((err <= atol).all() and (det > 0).all()):
         _check_rotation(r, atol)
 
     trace = r00 + r11 + r22
@@ -281,7 +285,11 @@ def _as_tolerance(atol) -> float:
     # A string, None, a complex number or an array is refused with the same message
     # as a negative or non-finite number, not with a TypeError from a comparison.
     try:
-        ok = np.ndim(atol) == 0 and not np.iscomplexobj(atol) and not isinstance(atol, str)
+        ok = (
+            np.ndim(atol) == 0
+            and not np.iscomplexobj(atol)
+            and not isinstance(atol, (str, bool, np.bool_))
+        )
         value = float(atol) if ok else np.nan
     except (TypeError, ValueError):
         value = np.nan
@@ -292,7 +300,13 @@ def _as_tolerance(atol) -> float:
 
 def _rotation_defects(entries) -> tuple[np.ndarray, np.ndarray]:
     """``max |RᵀR − I|`` and ``det R`` from the nine entries R00, R01, …, R22."""
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
+    with np.errstate(over="ignore", invalid="ignore"):
+        # Entries of a matrix far from a rotation may overflow here; the result is
+        # then inf or nan, which fails the check and is reported as not orthogonal.
+        return _defects(*entries)
+
+
+def _defects(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     c0, c1, c2 = (r00, r10, r20), (r01, r11, r21), (r02, r12, r22)
 
     def dot(x, y):
@@ -319,14 +333,14 @@ def _rotation_defects(entries) -> tuple[np.ndarray, np.ndarray]:
 def _check_rotation(r: np.ndarray, atol: float) -> None:
     """Raise, naming the first offending index, unless every matrix is a rotation."""
     err, det = _rotation_defects([r[..., i, j] for i in range(3) for j in range(3)])
-    bad = err > atol
+    bad = ~(err <= atol)
     if bad.any():
         at = index_text(bad)
         raise ValueError(
             f"Expected `matrix` to be a rotation matrix: it is not orthogonal{at} "
             f"(max |RᵀR − I| = {float(np.max(err)):.3g} > atol = {atol:g})"
         )
-    bad = det <= 0
+    bad = ~(det > 0)
     if bad.any():
         at = index_text(bad)
         raise ValueError(
