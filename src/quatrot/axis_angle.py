@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_quaternion, as_scalar, as_vector, broadcast_leading, require_nonzero
-from .algebra import scaled
 
 __all__ = ["from_axis_angle", "rodrigues", "to_axis_angle"]
 
@@ -89,8 +88,8 @@ def to_axis_angle(q) -> tuple[np.ndarray, np.ndarray]:
     (array([1., 0., 0.]), np.float64(0.0))
     """
     q = as_quaternion(q)
-    q, sq, _ = scaled(q)
-    require_nonzero(sq, "q")
+    # No rescaling of q is needed: only ratios of its components are used below.
+    require_nonzero(np.max(np.abs(q), axis=-1), "q")
     sign = np.where(q[..., :1] < 0, -1.0, 1.0)
     a = sign[..., 0] * q[..., 0]
     v = sign * q[..., 1:]
